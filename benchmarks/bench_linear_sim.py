@@ -1,8 +1,8 @@
 """Benchmark: exact ZOH linear simulation against scipy.signal.lsim and python-control.
 
-One 4-state longitudinal model (Boeing 747 cruise-high, seed 003; the Stengel
-bizjet if the aircraft cannot be loaded), 12001 samples (seed 003's 0-300 s
-grid at 0.025 s) driven by the seed003-1 manoeuvre:
+One 4-state longitudinal model (Boeing 747 cruise-high, Gehlot et al. (2019); the
+Stengel bizjet if the aircraft cannot be loaded), 12001 samples (the 747 study's
+0-300 s grid at 0.025 s) driven by the study's manoeuvre 1 (b747-study-1):
 
 * scipy.signal.lsim(..., interp=False) (zero-order hold, the same exact
   discretisation),

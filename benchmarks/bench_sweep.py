@@ -1,6 +1,6 @@
 """Benchmark: modes over a 100 x 100 Mach-altitude grid against a python-control loop.
 
-Our side: :func:`phugoid.sweep.sweep` of the XV-5A (derivatives interpolated
+Our side: :func:`phugoid.envelope.sweep.sweep` of the XV-5A (derivatives interpolated
 in Mach and altitude, longitudinal axis, C_L1 = W/(qbar S) at every point):
 building the 10,000 state matrices, their eigenvalues and the mode names.
 python-control side: for each condition ``control.ss(A, B, C, D)`` and
@@ -35,7 +35,7 @@ def best_of(fn, repeat):
 def main() -> None:
     import phugoid
     from phugoid.core.modal import numba_available
-    from phugoid.sweep import sweep
+    from phugoid.envelope.sweep import sweep
 
     ac = phugoid.load_aircraft("xv5a")
     mach = np.linspace(0.3, 0.9, 100)

@@ -1,18 +1,18 @@
 """Benchmark: trim + linearise + modes over 200 flight conditions, against python-control.
 
 The same nonlinear model (Boeing 747 built from its cruise-high derivatives,
-seed 003, hybrid states V, gamma, q, alpha with the atmosphere at each
+Gehlot et al. (2019), hybrid states V, gamma, q, alpha with the atmosphere at each
 altitude) is trimmed in level flight, linearised and its poles computed at
 200 conditions (20 speeds x 10 altitudes):
 
 * python-control: ``find_operating_point`` (scipy root) + ``linearize``
   (finite differences) + ``poles`` on an ``nlsys`` wrapping our
   ``NonlinearModel.f_hybrid``, one condition at a time;
-* phugoid sequential: :func:`phugoid.trim.trim` (scipy least_squares on the
-  trim-error cost) + :func:`phugoid.linearize.linearize` (central
+* phugoid sequential: :func:`phugoid.nonlinear.trim.trim` (scipy least_squares on the
+  trim-error cost) + :func:`phugoid.nonlinear.linearize.linearize` (central
   differences) + eigenvalues, one condition at a time;
-* phugoid batch: :func:`phugoid.trim.trim_batch` (vectorised Newton) +
-  :func:`phugoid.linearize.linearize_batch` + batched eigenvalues, all 200
+* phugoid batch: :func:`phugoid.nonlinear.trim.trim_batch` (vectorised Newton) +
+  :func:`phugoid.nonlinear.linearize.linearize_batch` + batched eigenvalues, all 200
   at once (the figure the last line reports).
 
 The poles of the three are compared (largest relative difference).  Then the
@@ -36,9 +36,10 @@ import numpy as np
 
 import phugoid
 from phugoid.core import inputs as I
-from phugoid.linearize import linearize, linearize_batch
-from phugoid.nonlinear import nonlinear_model, simulate_nonlinear
-from phugoid.trim import trim, trim_batch
+from phugoid.nonlinear.linearize import linearize, linearize_batch
+from phugoid.nonlinear.model import nonlinear_model
+from phugoid.nonlinear.simulate import simulate_nonlinear
+from phugoid.nonlinear.trim import trim, trim_batch
 
 
 from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)

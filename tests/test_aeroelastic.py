@@ -1,6 +1,6 @@
 """Aeroelastic corrections (issue 6): elastic/rigid ratios of GE report R64FPD151 (XV-5A,
 seed 002) Tables 3.1 and 3.2, applied to derivatives by the expressions of its sections 3.1
-and 3.2 (``phugoid.aeroelastic``).
+and 3.2 (``phugoid.linear.aeroelastic``).
 
 The report's rigid-airframe derivatives are plotted (Figs. 3.1-3.28), not tabulated, so the
 tests use (a) the report's own statements about the effect of elasticity, (b) the elastic
@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.aeroelastic import (AeroelasticData, ElasticRatios, aeroelastic_data, correct_derivatives,
+from phugoid.linear.aeroelastic import (AeroelasticData, ElasticRatios, aeroelastic_data, correct_derivatives,
                                  elastic_aircraft, rigid_aircraft, static_margin)
 from phugoid.errors import DataError, ModelError
 

@@ -1,4 +1,4 @@
-"""Tests of phugoid.approx and phugoid.core.approx (mode approximations).
+"""Tests of phugoid.linear.approx and phugoid.core.approx (mode approximations).
 
 Validation sources:
 * seed 000 (Stengel, MAE 331 2012), slide "Comparison of Bizjet Fourth- and
@@ -19,10 +19,10 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.approx import METHODS, Approximation, approximations, approximations_from_model, napolitano_derivatives
+from phugoid.linear.approx import METHODS, Approximation, approximations, approximations_from_model, napolitano_derivatives
 from phugoid.core import approx as CA
 from phugoid.errors import ModelError
-from phugoid.modes import Mode
+from phugoid.linear.modes import Mode
 
 
 def half_unit(printed: str) -> float:
@@ -111,7 +111,7 @@ def test_table_4_2_needs_theta1_alpha1(b747):
 def test_table_4_3_seed003(b747, script_cond):
     """Seed 003 Table 4.3 (|% error| of Table 4.2 against Table 4.1: 0.96, 0.70, 35.73, 24.08), within
     0.05 percentage points; Table 4.1 is the script's characteristic equation (Cl typo, theta1 = alpha1)."""
-    from phugoid.transfer import cramer_transfer_functions
+    from phugoid.linear.transfer import cramer_transfer_functions
     den = cramer_transfer_functions(b747, script_cond, script_typos=True)["den"]
     roots = [r for r in np.roots(den) if r.imag > 0]
     sp_ex, ph_ex = max(roots, key=abs), min(roots, key=abs)
@@ -247,7 +247,7 @@ def test_split_pair_reported_without_mode():
     """An approximate pair with real roots has result None and a note, wn/zeta from the polynomial."""
     a = CA.wn_zeta(3.0, 1.0)
     assert float(a[1]) == pytest.approx(1.5)
-    from phugoid.approx import _second_order
+    from phugoid.linear.approx import _second_order
     ap = _second_order("phugoid", "literal", None, 3.0, 1.0)
     assert ap.result is None and "real roots" in ap.note and ap.zeta == pytest.approx(1.5)
     assert ap.wn_error_pct is None

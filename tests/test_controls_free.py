@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.controls_free import (Controls, controls_data, controls_free_model, free_lateral_model,
+from phugoid.linear.controls_free import (Controls, controls_data, controls_free_model, free_lateral_model,
                                    free_longitudinal_model)
 from phugoid.core import controls_free as CF
 from phugoid.errors import DataError, ModelError
@@ -412,7 +412,7 @@ def test_format_doc_lists_every_controls_key():
     the rest of the file)."""
     import pathlib
 
-    from phugoid.aeroelastic import RATIO_NAMES
+    from phugoid.linear.aeroelastic import RATIO_NAMES
     from phugoid.io import controls as C
 
     text = (pathlib.Path(__file__).resolve().parents[1] / "docs" / "aircraft-format.md").read_text()

@@ -17,7 +17,7 @@ import pytest
 
 import phugoid
 from phugoid.core import eom
-from phugoid.nonlinear import FORMS, nonlinear_model
+from phugoid.nonlinear.model import FORMS, nonlinear_model
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""Linearisation of the nonlinear model (phugoid.linearize).
+"""Linearisation of the nonlinear model (phugoid.nonlinear.linearize).
 
 Acceptance (issue 5): linearising the nonlinear model built from an aircraft
 file gives the same modes, within 0.5 %, as ``phugoid.longitudinal_model``
@@ -19,11 +19,11 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.aero_model import Table1D, Table2D
+from phugoid.nonlinear.aero import Table1D, Table2D
 from phugoid.errors import ModelError
-from phugoid.linearize import Jacobians, central_difference, linearize, linearize_batch, step_sizes
-from phugoid.nonlinear import nonlinear_model
-from phugoid.trim import reference_point, trim
+from phugoid.nonlinear.linearize import Jacobians, central_difference, linearize, linearize_batch, step_sizes
+from phugoid.nonlinear.model import nonlinear_model
+from phugoid.nonlinear.trim import reference_point, trim
 
 DEG = math.pi / 180
 AC747 = phugoid.load_aircraft("boeing747")

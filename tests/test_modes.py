@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.linear_model import LinearModel
+from phugoid.linear.model import LinearModel
 
 
 def test_metrics_follow_the_xv5a_definitions():

@@ -1,4 +1,4 @@
-"""Nonlinear simulation (phugoid.nonlinear.simulate_nonlinear).
+"""Nonlinear simulation (phugoid.nonlinear.model.simulate_nonlinear).
 
 Validation: Stengel (seed 004, "Linear and nonlinear responses are
 indistinguishable with small initial condition"; seed 000 bizjet 4th-order
@@ -19,10 +19,11 @@ import pytest
 import phugoid
 from phugoid.core.inputs import doublet, step
 from phugoid.errors import DataError, ModelError
-from phugoid.linearize import linearize
-from phugoid.nonlinear import METHODS, nonlinear_model, simulate_nonlinear
-from phugoid.simulate import TimeHistory, simulate_linear
-from phugoid.trim import trim
+from phugoid.nonlinear.linearize import linearize
+from phugoid.nonlinear.model import METHODS, nonlinear_model
+from phugoid.nonlinear.simulate import simulate_nonlinear
+from phugoid.linear.response import TimeHistory, simulate_linear
+from phugoid.nonlinear.trim import trim
 
 DEG = math.pi / 180
 AC747 = phugoid.load_aircraft("boeing747")
@@ -211,8 +212,8 @@ def test_nz_small_doublet_matches_linear():
     import numpy as np
     import phugoid
     from phugoid.core.inputs import doublet
-    from phugoid.nonlinear import simulate_nonlinear
-    from phugoid.simulate import simulate_linear
+    from phugoid.nonlinear.simulate import simulate_nonlinear
+    from phugoid.linear.response import simulate_linear
 
     ac = phugoid.load_aircraft("boeing747")
     t = np.arange(0.0, 20.0, 0.02)

@@ -17,9 +17,9 @@ from matplotlib.testing.compare import compare_images  # noqa: E402
 import phugoid  # noqa: E402
 from phugoid.core import inputs as I  # noqa: E402
 from phugoid.errors import PhugoidError  # noqa: E402
-from phugoid.linear_model import LinearModel  # noqa: E402
+from phugoid.linear.model import LinearModel  # noqa: E402
 from phugoid.plotting import mode_shape_plot, overlay_plot, pole_map_plot, time_history_plot  # noqa: E402
-from phugoid.simulate import simulate_linear  # noqa: E402
+from phugoid.linear.response import simulate_linear  # noqa: E402
 
 BASELINE = Path(__file__).parent / "baseline"
 
@@ -134,7 +134,7 @@ def test_mode_shape_phasors(b747):
 
 
 def test_matplotlib_is_imported_lazily():
-    code = ("import sys, phugoid, phugoid.plotting, phugoid.simulate; "
+    code = ("import sys, phugoid, phugoid.plotting, phugoid.linear.response; "
             "assert 'matplotlib' not in sys.modules, 'matplotlib imported'")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr

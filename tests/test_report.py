@@ -14,6 +14,8 @@ import sys
 
 import pytest
 
+from phugoid.errors import ModelError
+
 import phugoid
 from phugoid.report import build_report, render, write_report
 from phugoid.report.document import Figure, Note
@@ -100,12 +102,17 @@ def test_overwrites_a_previous_report_atomically(tmp_path, run_cli):
 
 
 def test_sections_degrade_to_notes(monkeypatch):
-    """A missing optional module (here phugoid.approx and phugoid.transfer) leaves a note in place
-    of its section instead of stopping the report."""
-    monkeypatch.setitem(sys.modules, "phugoid.approx", None)
-    monkeypatch.setitem(sys.modules, "phugoid.transfer", None)
+    """A section whose analysis fails (here the approximations and the transfer functions) leaves a
+    note in place of the section instead of stopping the report."""
+    import phugoid.report.build as B
+
+    def broken(*args, **kwargs):
+        raise ModelError("broken on purpose")
+
+    monkeypatch.setattr(B, "approximations", broken)
+    monkeypatch.setattr(B, "condition_characteristic_equation", broken)
     doc = build_report("xv5a", ["m06_sl"], figures=False, envelope=False)
-    assert any("Approximations" in p and "not installed" in p for p in doc.problems)
+    assert any("Approximations" in p and "broken on purpose" in p for p in doc.problems)
     assert any("Transfer functions" in p for p in doc.problems)
     notes = [b for _, s in doc.walk() for b in s.blocks if isinstance(b, Note) and b.kind == "missing"]
     assert len(notes) >= 2

@@ -1,4 +1,4 @@
-"""Tests of phugoid.sensitivity and phugoid.core.sensitivity.
+"""Tests of phugoid.linear.sensitivity and phugoid.core.sensitivity.
 
 Validation: every eigenvector-based derivative d lambda/d p is checked against
 central finite differences of the eigenvalue itself (independent computation),
@@ -17,7 +17,7 @@ import pytest
 import phugoid
 from phugoid.core import sensitivity as CS
 from phugoid.errors import ModelError
-from phugoid.sensitivity import finite_difference, mode_sensitivities
+from phugoid.linear.sensitivity import finite_difference, mode_sensitivities
 
 REL = 1e-4
 

@@ -13,8 +13,8 @@ import phugoid
 from phugoid.core import inputs as I
 from phugoid.core.lsim import lsim_zoh, zoh_discretize, zoh_simulate
 from phugoid.errors import DataError, ModelError, PhugoidError
-from phugoid.linear_model import LinearModel
-from phugoid.simulate import TimeHistory, initial_condition_responses, simulate_linear
+from phugoid.linear.model import LinearModel
+from phugoid.linear.response import TimeHistory, initial_condition_responses, simulate_linear
 
 # Stengel business jet, hybrid states (V, gamma, q, alpha), DOMAIN.md sec. 7 / seed 000
 F = np.array([[-0.0185, -9.8067, 0, 0], [0.0019, 0, 0, 1.2709],
@@ -123,8 +123,8 @@ def test_lsim_errors():
 def test_single_run_imports_neither_numba_nor_scipy_signal():
     """A single simulation (what one CLI call does) must not pay numba's import
     and compile cost: the auto backend uses the pure-numpy path."""
-    code = ("import sys, numpy as np; from phugoid.simulate import simulate_linear; "
-            "from phugoid.linear_model import LinearModel; "
+    code = ("import sys, numpy as np; from phugoid.linear.response import simulate_linear; "
+            "from phugoid.linear.model import LinearModel; "
             "m = LinearModel(np.array([[-1.0]]), np.array([[1.0]]), ('x',), ('m',), ('elevator',), ('rad',)); "
             "t = np.arange(12001) * 0.025; simulate_linear(m, t, {'elevator': np.ones(t.size)}); "
             "assert 'numba' not in sys.modules, 'numba imported'; "

@@ -1,4 +1,4 @@
-"""Tests of phugoid.study (parameter studies and condition variation).
+"""Tests of phugoid.envelope.study (parameter studies and condition variation).
 
 Most checks are physics identities of the documented model (qbar = rho V^2/2 at
 constant density, C_L1 = W/(qbar S), C_m_alpha = -C_L_alpha (h_n - h)); the
@@ -17,7 +17,7 @@ import pytest
 
 import phugoid
 from phugoid.errors import ModelError, PhugoidError
-from phugoid.study import PARAMETERS, parameter_study, parse_range, vary_condition
+from phugoid.envelope.study import PARAMETERS, parameter_study, parse_range, vary_condition
 from phugoid.units import FT, KT
 
 

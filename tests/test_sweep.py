@@ -1,4 +1,4 @@
-"""Envelope sweeps: phugoid.sweep, phugoid.core.modal, phugoid.core.envelope, plotting.envelope.
+"""Envelope sweeps: phugoid.envelope.sweep, phugoid.core.modal, phugoid.core.envelope, plotting.envelope.
 
 Validation tests name their source and tolerance; tests comparing the sweep
 with phugoid's own per-condition analysis are consistency checks (the same
@@ -19,9 +19,9 @@ from phugoid.core import envelope as CE
 from phugoid.core import linear as CLin
 from phugoid.core import modal
 from phugoid.errors import DataError, ModelError
-from phugoid.linear_model import LinearModel
-from phugoid.modes import find_modes
-from phugoid.sweep import StderrProgress, sweep, table_data
+from phugoid.linear.model import LinearModel
+from phugoid.linear.modes import find_modes
+from phugoid.envelope.sweep import StderrProgress, sweep, table_data
 from phugoid.units import FT
 
 BACKENDS = ["numpy"] + (["numba"] if modal.numba_available() else [])
@@ -315,7 +315,7 @@ def test_trimmed_sweep_matches_linear_model_at_reference_condition():
     reproduces the linear model of the condition that defines it (747 cruise high, 0.5 %),
     a cross-check of the two paths."""
     import phugoid
-    from phugoid.sweep import sweep
+    from phugoid.envelope.sweep import sweep
 
     ac = phugoid.load_aircraft("boeing747")
     c = ac.condition("cruise_high")
@@ -335,7 +335,7 @@ def test_trimmed_sweep_matches_linear_model_at_reference_condition():
 def test_trimmed_sweep_refuses_weight_grid():
     import phugoid
     from phugoid.errors import ModelError
-    from phugoid.sweep import sweep
+    from phugoid.envelope.sweep import sweep
 
     with pytest.raises(ModelError, match="trim=True"):
         sweep(phugoid.load_aircraft("boeing747"), mach=[0.8], altitude=[9000.0], weight=[2.0e6, 2.5e6],

@@ -1,4 +1,4 @@
-"""Tests of phugoid.transfer and phugoid.core.cramer.
+"""Tests of phugoid.linear.transfer and phugoid.core.cramer.
 
 Validation sources:
 * python-control 0.10 ``ss2tf`` (independent implementation): every numerator and
@@ -23,7 +23,7 @@ import pytest
 import phugoid
 from phugoid.core import cramer as CC
 from phugoid.errors import ModelError
-from phugoid.transfer import (condition_characteristic_equation, condition_model, condition_transfer_function,
+from phugoid.linear.transfer import (condition_characteristic_equation, condition_model, condition_transfer_function,
                               cramer_transfer_functions, output_names, output_row, steady_state,
                               transfer_function, transfer_functions, with_wind_inputs)
 
@@ -235,7 +235,7 @@ def test_errors(b747):
 
 def test_characteristic_equation_seed003_scaling(b747):
     """seed003 A1 = V - Z_alphadot [m/s] (seed 003 section 2.1)."""
-    from phugoid.approx import napolitano_derivatives
+    from phugoid.linear.approx import napolitano_derivatives
     nd = napolitano_derivatives(b747, "cruise_high")
     ce = condition_characteristic_equation(b747, "cruise_high")
     assert ce.seed003[0] == pytest.approx(nd["V"] - nd["Zalphadot"], rel=1e-14)

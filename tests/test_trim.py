@@ -1,4 +1,4 @@
-"""Trim of the nonlinear model (phugoid.trim).
+"""Trim of the nonlinear model (phugoid.nonlinear.trim).
 
 Validation is against equilibrium physics named in each test: in steady
 straight flight lift plus the thrust's normal component balances the weight
@@ -17,10 +17,10 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.aero_model import Table1D
+from phugoid.nonlinear.aero import Table1D
 from phugoid.errors import ModelError, TrimError
-from phugoid.nonlinear import nonlinear_model
-from phugoid.trim import TrimPoint, reference_point, trim, trim_batch, trim_grid
+from phugoid.nonlinear.model import nonlinear_model
+from phugoid.nonlinear.trim import TrimPoint, reference_point, trim, trim_batch, trim_grid
 
 DEG = math.pi / 180
 

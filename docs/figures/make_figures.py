@@ -11,7 +11,7 @@ import numpy as np
 import phugoid
 from phugoid.core.inputs import seed003_maneuver
 from phugoid.plotting import mode_shape_plot, overlay_plot, pole_map_plot, time_history_plot
-from phugoid.simulate import simulate_linear
+from phugoid.linear.response import simulate_linear
 
 HERE = Path(__file__).parent
 DPI = 72
@@ -21,10 +21,10 @@ def main():
     b747 = phugoid.load_aircraft("boeing747")
     lon = phugoid.longitudinal_model(b747, "cruise_high")
 
-    # seed 003 grid: the 747 at cruise-high after manoeuvre seed003-1
+    # the Boeing 747 study's grid: the 747 at cruise-high after the study's manoeuvre 1
     t, de = seed003_maneuver("seed003-1")
-    th = simulate_linear(lon, t, {"elevator": de}, name="Boeing 747 cruise_high, seed003-1 (single doublet impulse)")
-    time_history_plot(th, units="imperial").savefig(HERE / "b747_seed003-1.png", dpi=DPI)
+    th = simulate_linear(lon, t, {"elevator": de}, name="Boeing 747 cruise_high, b747-study-1 (single doublet impulse)")
+    time_history_plot(th, units="imperial").savefig(HERE / "b747_study_1.png", dpi=DPI)
 
     modes = phugoid.find_modes(lon)
     pole_map_plot(modes, title="Boeing 747 cruise_high: longitudinal poles").savefig(HERE / "b747_poles.png", dpi=DPI)

@@ -1,6 +1,6 @@
 """Regenerate docs/figures/nonlinear_vs_linear.png (docs/nonlinear.md).
 
-Boeing 747 (seed 003 data) at cruise-high and approach: linear model from the
+Boeing 747 (Gehlot et al. (2019) data) at cruise-high and approach: linear model from the
 derivatives (simulate_linear) against the nonlinear model built from the same
 derivatives (simulate_nonlinear, hybrid 4-state form: constant density, as the
 linear model assumes), for a small (1 deg) and a large (10 deg) elevator
@@ -22,8 +22,8 @@ import numpy as np  # noqa: E402
 
 import phugoid  # noqa: E402
 from phugoid.core.inputs import doublet  # noqa: E402
-from phugoid.nonlinear import simulate_nonlinear  # noqa: E402
-from phugoid.simulate import simulate_linear  # noqa: E402
+from phugoid.nonlinear.simulate import simulate_nonlinear  # noqa: E402
+from phugoid.linear.response import simulate_linear  # noqa: E402
 
 OUT = pathlib.Path(__file__).with_name("nonlinear_vs_linear.png")
 

@@ -9,34 +9,79 @@
 """
 from __future__ import annotations
 
-__version__ = "0.1.0"
+from phugoid._version import __version__  # noqa: E402,F401
 
-from .errors import PhugoidError, DataError, ModelError, TrimError  # noqa: E402,F401
-from .aircraft import Aircraft, FlightCondition, Geometry  # noqa: E402,F401
-from .linear_model import LinearModel  # noqa: E402,F401
-from .io.aircraft_toml import load_aircraft, builtin_names  # noqa: E402,F401
-from .models import longitudinal_model, lateral_model, dimensional_derivatives, n_alpha  # noqa: E402,F401
-from .modes import Mode, ModeTable, find_modes  # noqa: E402,F401
+from phugoid.errors import PhugoidError, DataError, ModelError, TrimError  # noqa: E402,F401
+from phugoid.aircraft import Aircraft, FlightCondition, Geometry  # noqa: E402,F401
+from phugoid.linear.model import LinearModel  # noqa: E402,F401
+from phugoid.io.aircraft_toml import load_aircraft, builtin_names  # noqa: E402,F401
+from phugoid.linear.forms import longitudinal_model, lateral_model, dimensional_derivatives, n_alpha  # noqa: E402,F401
+from phugoid.linear.modes import Mode, ModeTable, find_modes  # noqa: E402,F401
 
-# Heavier layer-2 operations are imported on first use (keeps `import phugoid` and the CLI fast).
-# Functions named like their module (trim, linearize, sweep) are not listed: import them from
-# their modules (`from phugoid.trim import trim`), since the submodule takes the package attribute.
+# The rest of the public API is imported on first use, so that `import phugoid` and the CLI
+# start fast (scipy.optimize, scipy.integrate and the report stack load only when needed).
+# Each name maps to the module that defines it; no submodule of `phugoid` is named like a
+# public function, so `phugoid.trim` is the function.
 _LAZY = {
-    "nonlinear_model": ("nonlinear", "nonlinear_model"),
-    "simulate_nonlinear": ("nonlinear", "simulate_nonlinear"),
-    "simulate_linear": ("simulate", "simulate_linear"),
-    "TimeHistory": ("simulate", "TimeHistory"),
-    "approximations": ("approx", "approximations"),
-    "transfer_function": ("transfer", "transfer_function"),
-    "mode_sensitivities": ("sensitivity", "mode_sensitivities"),
-    "parameter_study": ("study", "parameter_study"),
+    # linear models and their analysis (phugoid.linear)
+    "vary_condition": "phugoid.linear.conditions",
+    "approximations": "phugoid.linear.approx",
+    "approximations_from_model": "phugoid.linear.approx",
+    "transfer_function": "phugoid.linear.transfer",
+    "transfer_functions": "phugoid.linear.transfer",
+    "characteristic_equation": "phugoid.linear.transfer",
+    "condition_characteristic_equation": "phugoid.linear.transfer",
+    "steady_state": "phugoid.linear.transfer",
+    "TransferFunction": "phugoid.linear.transfer",
+    "routh_hurwitz": "phugoid.core.routh",
+    "mode_sensitivities": "phugoid.linear.sensitivity",
+    "simulate_linear": "phugoid.linear.response",
+    "initial_condition_responses": "phugoid.linear.response",
+    "TimeHistory": "phugoid.linear.response",
+    "controls_free_model": "phugoid.linear.controls_free",
+    "free_longitudinal_model": "phugoid.linear.controls_free",
+    "free_lateral_model": "phugoid.linear.controls_free",
+    "elastic_aircraft": "phugoid.linear.aeroelastic",
+    "rigid_aircraft": "phugoid.linear.aeroelastic",
+    # nonlinear model, trim, linearisation, simulation (phugoid.nonlinear)
+    "NonlinearModel": "phugoid.nonlinear.model",
+    "nonlinear_model": "phugoid.nonlinear.model",
+    "TrimPoint": "phugoid.nonlinear.trim",
+    "trim": "phugoid.nonlinear.trim",
+    "trim_batch": "phugoid.nonlinear.trim",
+    "trim_grid": "phugoid.nonlinear.trim",
+    "linearize": "phugoid.nonlinear.linearize",
+    "linearize_batch": "phugoid.nonlinear.linearize",
+    "simulate_nonlinear": "phugoid.nonlinear.simulate",
+    # envelopes and parameter studies (phugoid.envelope)
+    "sweep": "phugoid.envelope.sweep",
+    "SweepResult": "phugoid.envelope.sweep",
+    "parameter_study": "phugoid.envelope.study",
+    # flying qualities (phugoid.qualities)
+    "evaluate_modes": "phugoid.qualities",
+    "QualityReport": "phugoid.qualities",
+    # reports (phugoid.report)
+    "build_report": "phugoid.report",
+    "write_report": "phugoid.report",
 }
+
+__all__ = [
+    "__version__", "PhugoidError", "DataError", "ModelError", "TrimError",
+    "Aircraft", "FlightCondition", "Geometry", "LinearModel", "load_aircraft", "builtin_names",
+    "longitudinal_model", "lateral_model", "dimensional_derivatives", "n_alpha",
+    "Mode", "ModeTable", "find_modes", *_LAZY,
+]
 
 
 def __getattr__(name):
     if name in _LAZY:
         import importlib
 
-        mod, attr = _LAZY[name]
-        return getattr(importlib.import_module(f".{mod}", __name__), attr)
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
     raise AttributeError(f"module 'phugoid' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))

@@ -11,7 +11,8 @@ from typing import Mapping
 
 import numpy as np
 
-from .errors import UnknownConditionError
+from phugoid.errors import UnknownConditionError
+from phugoid.surfaces import Controls
 
 
 def _frozen(d) -> Mapping:
@@ -167,6 +168,7 @@ class Aircraft:
     aircraft_class: str | None = None
     category: str | None = None
     atmosphere: str = "us1976"
+    controls: Controls | None = None
     extra: Mapping = field(default_factory=dict)
 
     def __post_init__(self):

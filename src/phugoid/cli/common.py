@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 import math
 
-from ..errors import PhugoidError
+from phugoid.errors import PhugoidError
 
 
 def add_aircraft_args(p, *, all_flag=True):

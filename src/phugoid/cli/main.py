@@ -6,8 +6,8 @@ import importlib
 import pkgutil
 import sys
 
-from ..errors import PhugoidError
-from . import commands as _commands
+from phugoid.errors import PhugoidError
+from phugoid.cli import commands as _commands
 
 
 def _command_modules():
@@ -22,7 +22,7 @@ def _command_modules():
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .. import __version__
+    from phugoid import __version__
 
     parser = argparse.ArgumentParser(
         prog="phugoid",

@@ -9,7 +9,7 @@ damping ratio.  Symbols are per unit mass or inertia (Nelson, Napolitano):
 
 Block and reduction helpers (:func:`block`, :func:`reduce`) work on a state
 matrix directly.  Nothing here does I/O or knows about aircraft objects; the
-layer-2 module :mod:`phugoid.approx` assembles these into named
+layer-2 module :mod:`phugoid.linear.approx` assembles these into named
 approximations.
 
 Notes

@@ -1,7 +1,7 @@
 """Interpolation on a Mach-altitude table and vectorised trim helpers.
 
 Plain functions on numpy arrays, SI units and radians, used by
-:mod:`phugoid.sweep` to spread tabulated nondimensional derivatives over a
+:mod:`phugoid.envelope.sweep` to spread tabulated nondimensional derivatives over a
 flight envelope.
 """
 from __future__ import annotations

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import DataError
+from phugoid.errors import DataError
 
 __all__ = [
     "step", "pulse", "impulse", "doublet", "multi_doublet", "three_two_one_one",

@@ -37,7 +37,7 @@ import sys
 import numpy as np
 import scipy.linalg
 
-from ..errors import DataError
+from phugoid.errors import DataError
 
 __all__ = ["zoh_discretize", "zoh_simulate", "lsim_zoh", "uniform_step",
            "numba_available", "NUMBA_MIN_WORK"]

@@ -1,7 +1,7 @@
 """Batched eigenvalues of 4x4 state matrices and vectorised mode naming.
 
 Plain functions on numpy arrays (one leading index per flight condition),
-used by :mod:`phugoid.sweep` to analyse a whole flight envelope at once.
+used by :mod:`phugoid.envelope.sweep` to analyse a whole flight envelope at once.
 
 Eigenvalues
 -----------
@@ -17,7 +17,7 @@ Eigenvalues
     from the classical approximate factorisation of the quartic into its
     slow and fast pairs; about 0.2-0.4 us per matrix.  A real quadratic
     factor gives either an exactly conjugate pair or two exactly real roots,
-    as LAPACK does, so the pair/real split of :func:`phugoid.modes.find_modes`
+    as LAPACK does, so the pair/real split of :func:`phugoid.linear.modes.find_modes`
     carries over.  Matrices for which the iteration does not converge are
     handed to LAPACK.  Relative agreement with LAPACK is about 1e-13 on the
     aircraft matrices of the built-in library (``tests/test_sweep.py``).
@@ -30,7 +30,7 @@ Mode naming
 -----------
 :func:`classify_longitudinal` and :func:`classify_lateral` give each
 eigenvalue a mode code (:data:`CODE_NAMES`) with exactly the rules of
-:func:`phugoid.modes.find_modes` (the tests check them point by point), but
+:func:`phugoid.linear.modes.find_modes` (the tests check them point by point), but
 over the whole stack with array operations.  Only the cases that the
 eigenvalues alone cannot settle (one longitudinal pair: phugoid or short
 period? two lateral pairs: which is the dutch roll?) need eigenvectors, and
@@ -54,6 +54,7 @@ import math
 import sys
 
 import numpy as np
+from phugoid.errors import DataError
 
 __all__ = ["eigvals4", "charpoly4", "classify_longitudinal", "classify_lateral",
            "CODE_NAMES", "CODE_NOTES", "NUMBA_MIN_POINTS", "numba_available",
@@ -64,14 +65,14 @@ __all__ = ["eigvals4", "charpoly4", "classify_longitudinal", "classify_lateral",
 #: Stacks at least this large use numba with ``backend="auto"`` (when installed).
 NUMBA_MIN_POINTS = 2000
 
-#: Same tolerance as :data:`phugoid.modes.OSCILLATORY_TOL`.
+#: Same tolerance as :data:`phugoid.linear.modes.OSCILLATORY_TOL`.
 OSCILLATORY_TOL = 1e-9
 
 # mode codes ----------------------------------------------------------------
 SHORT_PERIOD, PHUGOID, APERIODIC_PH, APERIODIC_SP, APERIODIC_BOTH, OSCILLATORY = 0, 1, 2, 3, 4, 5
 DUTCH_ROLL, ROLL, SPIRAL, ROLL_SPIRAL, APERIODIC_DR, APERIODIC = 6, 7, 8, 9, 10, 11
 
-#: Mode name of each code, as :func:`phugoid.modes.find_modes` names it.
+#: Mode name of each code, as :func:`phugoid.linear.modes.find_modes` names it.
 CODE_NAMES = {
     SHORT_PERIOD: "short_period", PHUGOID: "phugoid", APERIODIC_PH: "aperiodic",
     APERIODIC_SP: "aperiodic", APERIODIC_BOTH: "aperiodic", OSCILLATORY: "oscillatory",
@@ -79,7 +80,7 @@ CODE_NAMES = {
     APERIODIC_DR: "aperiodic", APERIODIC: "aperiodic",
 }
 
-#: The note :func:`phugoid.modes.find_modes` gives a mode of each code.
+#: The note :func:`phugoid.linear.modes.find_modes` gives a mode of each code.
 CODE_NOTES = {
     APERIODIC_PH: "real root: the phugoid pair has split into real roots",
     APERIODIC_SP: "real root: the short_period pair has split into real roots",
@@ -436,7 +437,6 @@ def modes4(A, V0, *, axis: str, backend: str = "auto"):
     codes : ndarray of int8, shape (N, 4)
         Mode codes (:data:`CODE_NAMES`).
     """
-    from ..errors import DataError
 
     if axis not in ("longitudinal", "lateral"):
         raise DataError(f"axis must be 'longitudinal' or 'lateral', got {axis!r}")
@@ -492,7 +492,6 @@ def eigvals4(A, *, backend: str = "auto") -> np.ndarray:
         stored positive imaginary part first, and a real root has an
         imaginary part of exactly 0.
     """
-    from ..errors import DataError
 
     A = np.asarray(A, dtype=float)
     if A.shape[-2:] != (4, 4):
@@ -577,7 +576,7 @@ def classify_longitudinal(A, lam, V0) -> np.ndarray:
 
     Notes
     -----
-    :func:`phugoid.modes.find_modes`: two pairs, the faster is the short
+    :func:`phugoid.linear.modes.find_modes`: two pairs, the faster is the short
     period and the slower the phugoid; one pair, the phugoid when its
     eigenvector has |u/V0| > |alpha| (else the short period) and the real
     roots are aperiodic, from the split of the other pair; no pair, four
@@ -640,7 +639,7 @@ def classify_lateral(A, lam, V0) -> np.ndarray:
 
     Notes
     -----
-    :func:`phugoid.modes.find_modes`: the pair with the largest sideslip
+    :func:`phugoid.linear.modes.find_modes`: the pair with the largest sideslip
     content |beta| / max(|p|, |r|) is the dutch roll, any other pair a
     coupled roll-spiral oscillation; with at most one pair, the fastest real
     root is the roll mode, the slowest the spiral, others aperiodic.

@@ -13,10 +13,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import units as U
-from ..aircraft import Aircraft, FlightCondition, Geometry, MatrixData
-from ..errors import DataError, PhugoidError, UnknownAircraftError
-from . import schema as S
+from phugoid import units as U
+from phugoid.aircraft import Aircraft, FlightCondition, Geometry, MatrixData
+from phugoid.core.atmosphere import atmosphere
+from phugoid.errors import DataError, PhugoidError, UnknownAircraftError
+from phugoid.io import schema as S
+from phugoid.io.controls import parse_controls
 
 BUILTIN_PACKAGE = "phugoid.data.aircraft"
 
@@ -174,19 +176,14 @@ def parse_aircraft(raw: dict, *, source: str = "<data>") -> Aircraft:
     cat = raw.get("category")
     if cat is not None:
         cat = _text(cat, source=source, condition=None, key="category", choices=("A", "B", "C"))
-    extra = {k: raw[k] for k in ("controls",) if k in raw}
-    if "controls" in raw:  # validate at load time, so a typo is reported at once
-        from .controls import parse_controls
-        parse_controls(raw["controls"], system=system, source=source)
+    controls = parse_controls(raw["controls"], system=system, source=source) if "controls" in raw else None
     return Aircraft(name=name, geometry=geometry, conditions=tuple(conditions),
                     title=str(raw.get("title", "")), source=str(raw["source"]),
                     notes=str(raw.get("notes", "")), units=system, path=source,
-                    aircraft_class=cls, category=cat, atmosphere=atmos, extra=extra)
+                    aircraft_class=cls, category=cat, atmosphere=atmos, controls=controls)
 
 
 def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCondition:
-    from ..core.atmosphere import atmosphere
-
     kw = dict(source=source, condition=cname)
     _check_keys(craw, S.CONDITION, **kw)
     forms = [f for f in ("nondimensional", "dimensional", "matrix") if f in craw]

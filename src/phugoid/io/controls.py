@@ -1,6 +1,6 @@
 """Read the ``[controls]`` table of an aircraft file: hinge-moment data and aeroelastic ratios.
 
-The aircraft loader keeps ``[controls]`` raw in ``Aircraft.extra["controls"]``;
+The aircraft loader calls :func:`parse_controls` on the ``[controls]`` table at load time;
 :func:`parse_controls` validates it as strictly as the rest of the file
 (unknown keys are errors with a suggestion; every error is a one-line
 :class:`~phugoid.errors.DataError` naming the file and the key) and
@@ -12,8 +12,9 @@ from __future__ import annotations
 import difflib
 import math
 
-from .. import units as U
-from ..errors import DataError
+from phugoid import units as U
+from phugoid.errors import DataError
+from phugoid.surfaces import PART_KEYS, RATIO_NAMES, AeroelasticData, Controls, ElasticRatios, HingeSurface
 
 SURFACE_KEYS = {
     "title": "description",
@@ -89,8 +90,7 @@ def _text(v, source, key, choices=None):
 
 
 def parse_surface(name, raw, *, system, source):
-    """One ``[controls.<surface>]`` table as a :class:`phugoid.controls_free.HingeSurface` (SI)."""
-    from ..controls_free import HingeSurface
+    """One ``[controls.<surface>]`` table as a :class:`phugoid.surfaces.HingeSurface` (SI)."""
 
     where = f"controls.{name}"
     raw = _table(raw, source, where)
@@ -142,8 +142,7 @@ def parse_surface(name, raw, *, system, source):
 
 
 def parse_aeroelastic(raw, *, system, source):
-    """``[controls.aeroelastic]`` as a :class:`phugoid.aeroelastic.AeroelasticData` (altitudes in m)."""
-    from ..aeroelastic import PART_KEYS, RATIO_NAMES, AeroelasticData, ElasticRatios
+    """``[controls.aeroelastic]`` as a :class:`phugoid.surfaces.AeroelasticData` (altitudes in m)."""
 
     where = "controls.aeroelastic"
     raw = _table(raw, source, where)
@@ -177,7 +176,7 @@ def parse_aeroelastic(raw, *, system, source):
 
 
 def parse_controls(raw, *, system: str, source: str = "<data>"):
-    """Validate a raw ``[controls]`` table and convert it to a :class:`phugoid.controls_free.Controls`.
+    """Validate a raw ``[controls]`` table and convert it to a :class:`phugoid.surfaces.Controls`.
 
     Parameters
     ----------
@@ -193,8 +192,6 @@ def parse_controls(raw, *, system: str, source: str = "<data>"):
     DataError
         One line naming ``source`` and the key (``controls.elevator.Ch_alfa``).
     """
-    from ..controls_free import Controls
-
     raw = _table(raw, source, "controls")
     _check(raw, TOP_KEYS, source=source, where="controls")
     surfaces = {}

@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import DataError
-from ..units import FT
+from phugoid.errors import DataError
+from phugoid.units import FT
 
 __all__ = ["InputTable", "read_input_csv"]
 

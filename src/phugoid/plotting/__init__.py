@@ -14,41 +14,41 @@ __all__ = ["time_history_plot", "overlay_plot", "pole_map_plot", "mode_shape_plo
 
 def time_history_plot(history, variables=None, **kwargs):
     """Grid of time histories; see :func:`phugoid.plotting.time_history.time_history_plot`."""
-    from .time_history import time_history_plot as f
+    from phugoid.plotting.time_history import time_history_plot as f
 
     return f(history, variables, **kwargs)
 
 
 def overlay_plot(histories, variables=None, **kwargs):
     """Several histories on the same axes; see :func:`phugoid.plotting.time_history.overlay_plot`."""
-    from .time_history import overlay_plot as f
+    from phugoid.plotting.time_history import overlay_plot as f
 
     return f(histories, variables, **kwargs)
 
 
 def pole_map_plot(modes, **kwargs):
     """s-plane pole map; see :func:`phugoid.plotting.poles.pole_map_plot`."""
-    from .poles import pole_map_plot as f
+    from phugoid.plotting.poles import pole_map_plot as f
 
     return f(modes, **kwargs)
 
 
 def mode_shape_plot(modes, **kwargs):
     """Mode-shape phasor diagrams; see :func:`phugoid.plotting.mode_shapes.mode_shape_plot`."""
-    from .mode_shapes import mode_shape_plot as f
+    from phugoid.plotting.mode_shapes import mode_shape_plot as f
 
     return f(modes, **kwargs)
 
 
 def variable_label(name, unit, units="SI"):
     """Axis label such as ``"Angle of attack α [deg]"``."""
-    from ._common import variable_label as f
+    from phugoid.plotting._common import variable_label as f
 
     return f(name, unit, units)
 
 
 def display_units(unit, units="SI"):
     """(label, factor from SI) used on the axes."""
-    from ._common import display_units as f
+    from phugoid.plotting._common import display_units as f
 
     return f(unit, units)

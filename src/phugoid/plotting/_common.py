@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import math
 
-from ..errors import PhugoidError
-from ..units import FT, LBF
+from phugoid.errors import PhugoidError
+from phugoid.units import FT, LBF
 
 #: Long names of the usual variables (symbol included).
 LABELS = {

@@ -10,9 +10,10 @@ import math
 
 import numpy as np
 
-from ..errors import PhugoidError
-from ..units import FT
-from ._common import new_figure
+from phugoid.errors import PhugoidError
+from phugoid.units import FT
+from phugoid.plotting._common import new_figure
+from phugoid.qualities.mil_f_8785c import limits
 
 __all__ = ["envelope_plot", "cap_chart", "dutch_roll_chart", "ENVELOPE_MODES"]
 
@@ -70,7 +71,7 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
     Parameters
     ----------
     results : SweepResult or sequence of SweepResult
-        Sweeps (:func:`phugoid.sweep.sweep`); several are drawn on the same
+        Sweeps (:func:`phugoid.envelope.sweep.sweep`); several are drawn on the same
         axes (e.g. one sweep around each tabulated condition).
     mode : {"short_period", "phugoid", "dutch_roll", "roll", "spiral"}
         The mode.
@@ -105,7 +106,6 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
     derivatives are held.  Points where the mode does not exist (a phugoid
     split into real roots) are left as gaps and marked ``x`` on the Mach axis.
     """
-    from ..qualities.mil_f_8785c import limits
 
     if mode not in _PRETTY:
         raise PhugoidError(f"unknown mode '{mode}' for an envelope chart; expected one of "
@@ -256,7 +256,6 @@ def cap_chart(points, *, aircraft_class: str, category: str, cap_form: str = "87
     omega = sqrt(CAP n/alpha); the horizontal ones are the omega_nsp floors
     where the data file has them.
     """
-    from ..qualities.mil_f_8785c import limits
 
     pts = [(str(l), float(n), float(w)) for l, n, w in points
            if n is not None and w is not None and math.isfinite(n) and math.isfinite(w) and n > 0 and w > 0]
@@ -320,7 +319,6 @@ def dutch_roll_chart(points, *, aircraft_class: str, category: str, title: str |
     The |phi/beta| increment of the table is not drawn (it depends on each
     point's mode shape; the verdict tables include it).
     """
-    from ..qualities.mil_f_8785c import limits
 
     pts = [(str(l), float(w), float(z)) for l, w, z in points
            if w is not None and z is not None and math.isfinite(w) and math.isfinite(z)]

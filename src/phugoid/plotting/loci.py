@@ -3,12 +3,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import PhugoidError
-from ._common import new_figure
+from phugoid.errors import PhugoidError
+from phugoid.plotting._common import new_figure
 
 
 def loci_plot(study, *, modes=None, figsize=(11.0, 4.0)):
-    """Eigenvalue loci of a :class:`phugoid.study.StudyResult` (one varied parameter).
+    """Eigenvalue loci of a :class:`phugoid.envelope.study.StudyResult` (one varied parameter).
 
     Three panels: the upper root of each mode in the s-plane [1/s] (marker at the
     first value, arrow towards increasing parameter), omega_n [rad/s] and zeta

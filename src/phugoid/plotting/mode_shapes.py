@@ -6,9 +6,9 @@ import textwrap
 
 import numpy as np
 
-from ..errors import PhugoidError
-from ._common import new_figure
-from .poles import _PRETTY, _as_table
+from phugoid.errors import PhugoidError
+from phugoid.plotting._common import new_figure
+from phugoid.plotting.poles import _PRETTY, _as_table
 
 _SYMBOL = {"u": "u/V0", "V": "V/V0", "w": "w/V0", "v": "v/V0", "alpha": "α", "theta": "θ",
            "gamma": "γ", "beta": "β", "phi": "φ", "psi": "ψ", "q": "q/ωn", "p": "p/ωn", "r": "r/ωn",

@@ -5,8 +5,10 @@ import math
 
 import numpy as np
 
-from ..errors import PhugoidError
-from ._common import new_figure
+from phugoid.errors import PhugoidError
+from phugoid.plotting._common import new_figure
+from phugoid.linear.model import LinearModel
+from phugoid.linear.modes import find_modes
 
 _PRETTY = {"short_period": "short period", "phugoid": "phugoid", "dutch_roll": "Dutch roll",
            "roll": "roll", "spiral": "spiral", "roll_spiral": "roll-spiral"}
@@ -17,10 +19,8 @@ def _as_table(obj):
     """A ModeTable from a ModeTable or a LinearModel."""
     if hasattr(obj, "modes") and hasattr(obj, "eigenvalues"):
         return obj
-    from ..linear_model import LinearModel
 
     if isinstance(obj, LinearModel):
-        from ..modes import find_modes
 
         return find_modes(obj)
     raise PhugoidError(f"expected a ModeTable or LinearModel, got {type(obj).__name__}")

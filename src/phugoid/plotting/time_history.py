@@ -5,8 +5,8 @@ import math
 
 import numpy as np
 
-from ..errors import PhugoidError
-from ._common import TITLES, display_units, new_figure, variable_label
+from phugoid.errors import PhugoidError
+from phugoid.plotting._common import TITLES, display_units, new_figure, variable_label
 
 #: Seed 003's four panels (alpha, u, theta, elevator).
 SEED003_VARIABLES = ("alpha", "u", "theta", "elevator")

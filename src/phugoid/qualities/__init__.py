@@ -9,7 +9,7 @@ specification's text.
 """
 from __future__ import annotations
 
-from .mil_f_8785c import (  # noqa: F401
+from phugoid.qualities.mil_f_8785c import (  # noqa: F401
     MODES,
     SPECIFICATION,
     Criterion,

@@ -56,7 +56,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any, Iterable
 
-from ..errors import DataError
+from phugoid.errors import DataError
 
 __all__ = [
     "Criterion",

@@ -18,9 +18,11 @@ import os
 import tempfile
 from pathlib import Path
 
-from ..errors import DataError
-from .build import build_report, envelope_grid
-from .document import Document, Figure, Note, Paragraph, Pre, Section, Table
+from phugoid.errors import DataError
+from phugoid.report.build import build_report, envelope_grid
+from phugoid.report.document import Document, Figure, Note, Paragraph, Pre, Section, Table
+from phugoid.report.html import to_html
+from phugoid.report.markdown import to_markdown
 
 __all__ = ["build_report", "render", "write_report", "check_output_path", "envelope_grid", "Document", "Section", "Table", "Figure",
            "Note", "Paragraph", "Pre", "FORMATS"]
@@ -31,11 +33,9 @@ FORMATS = ("html", "markdown")
 def render(doc: Document, *, format: str = "html") -> str:  # noqa: A002
     """The document as text: ``"html"`` (self-contained page) or ``"markdown"``."""
     if format == "html":
-        from .html import to_html
 
         return to_html(doc)
     if format == "markdown":
-        from .markdown import to_markdown
 
         return to_markdown(doc)
     raise DataError(f"unknown report format {format!r}; expected 'html' or 'markdown'")

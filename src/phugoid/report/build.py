@@ -15,11 +15,24 @@ import traceback
 
 import numpy as np
 
-from ..aircraft import Aircraft, FlightCondition
-from ..errors import PhugoidError
-from ..units import DEG, FT, LBF, SLUG
-from ..qualities.mil_f_8785c import format_band, format_level
-from .document import Document, Figure, Note, Paragraph, Pre, Section, Table, slug
+from phugoid._version import __version__
+from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.errors import PhugoidError
+from phugoid.units import DEG, FT, LBF, SLUG
+from phugoid.qualities.mil_f_8785c import format_band, format_level
+from phugoid.report.document import Document, Figure, Note, Paragraph, Pre, Section, Table, slug
+from phugoid.io.tables import HEADER, mode_rows
+from phugoid.linear.approx import approximations
+from phugoid.linear.transfer import condition_characteristic_equation, condition_model, transfer_function
+from phugoid.core.inputs import SEED003_MANEUVERS, doublet, pulse, seed003_maneuver
+from phugoid.linear.forms import lateral_model, longitudinal_model
+from phugoid.linear.response import simulate_linear
+from phugoid.qualities.mil_f_8785c import MODES
+from phugoid.envelope.sweep import sweep, table_data
+from phugoid.io.aircraft_toml import load_aircraft
+from phugoid.linear.modes import find_modes
+from phugoid.linear.forms import n_alpha
+from phugoid.qualities.mil_f_8785c import evaluate_modes
 
 __all__ = ["build_report", "envelope_grid"]
 
@@ -134,8 +147,6 @@ class _Builder:
 
     def mode_tables(self, cond):
         if cond.name not in self.tables:
-            from ..models import lateral_model, longitudinal_model
-            from ..modes import find_modes
 
             t = {}
             if "longitudinal" in cond.axes_available:
@@ -147,8 +158,6 @@ class _Builder:
 
     def quality_report(self, cond):
         if cond.name not in self.reports:
-            from ..models import n_alpha
-            from ..qualities.mil_f_8785c import evaluate_modes
 
             cls, cat = self.class_category(cond)
             if cls is None or cat is None:
@@ -168,7 +177,6 @@ class _Builder:
 
     # -- the document ------------------------------------------------------
     def build(self) -> Document:
-        from .. import __version__
 
         sections = [self.safe("Aircraft data and sources", self.aircraft_section, id="aircraft")]
         for cond in self.conds:
@@ -269,7 +277,6 @@ class _Builder:
         return blocks
 
     def mode_blocks(self, cond):
-        from ..io.tables import HEADER, mode_rows
 
         blocks = []
         for axis, tab in self.mode_tables(cond).items():
@@ -289,7 +296,6 @@ class _Builder:
         return blocks
 
     def approx_blocks(self, cond):
-        from ..approx import approximations
 
         blocks = []
         for axis in ("longitudinal", "lateral"):
@@ -311,7 +317,6 @@ class _Builder:
         return blocks
 
     def tf_blocks(self, cond):
-        from ..transfer import condition_characteristic_equation, condition_model, transfer_function
 
         blocks = []
         main = {"longitudinal": (("u", "elevator"), ("alpha", "elevator"), ("theta", "elevator"),
@@ -353,10 +358,7 @@ class _Builder:
         return blocks
 
     def response_blocks(self, cond):
-        from ..core.inputs import SEED003_MANEUVERS, doublet, pulse, seed003_maneuver
-        from ..models import lateral_model, longitudinal_model
-        from ..plotting import overlay_plot
-        from ..simulate import simulate_linear
+        from phugoid.plotting import overlay_plot
 
         units = self.ac.units
         blocks = []
@@ -417,7 +419,7 @@ class _Builder:
         return blocks
 
     def pole_blocks(self, cond):
-        from ..plotting import pole_map_plot
+        from phugoid.plotting import pole_map_plot
 
         tabs = self.mode_tables(cond)
         if not tabs:
@@ -451,7 +453,6 @@ class _Builder:
 
     # -- all conditions ----------------------------------------------------
     def qualities_summary(self):
-        from ..qualities.mil_f_8785c import MODES
 
         rows, levels = [], {}
         sp_pts, dr_pts = [], []
@@ -474,7 +475,7 @@ class _Builder:
         blocks = [Table(("condition", "class/category", *(_MODE_TITLES[m] for m in MODES), "notes"),
                         tuple(rows), caption="Worst MIL-F-8785C Level of each mode (1 best; >3 worse than Level 3)",
                         id="qualities-summary-table", levels=levels)]
-        from ..plotting.envelope import cap_chart, dutch_roll_chart
+        from phugoid.plotting.envelope import cap_chart, dutch_roll_chart
 
         for pts, chart, what in ((sp_pts, cap_chart, "short-period frequency (CAP)"),
                                  (dr_pts, dutch_roll_chart, "dutch roll")):
@@ -490,8 +491,7 @@ class _Builder:
         return blocks
 
     def envelope_section(self):
-        from ..plotting.envelope import envelope_plot
-        from ..sweep import sweep, table_data
+        from phugoid.plotting.envelope import envelope_plot
 
         ac = self.ac
         cls, cat = self.class_category(None)
@@ -576,7 +576,6 @@ class _Builder:
         return blocks
 
     def envelope_levels(self, res, cls, cat):
-        from ..qualities.mil_f_8785c import MODES
 
         modes = [m for m in MODES if (m in ("short_period", "phugoid") and "longitudinal" in res.axes)
                  or (m not in ("short_period", "phugoid") and "lateral" in res.axes)]
@@ -675,7 +674,7 @@ def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None
     dpi : int
         Resolution of the embedded PNG figures [dots per inch].
     progress : callable, optional
-        Progress callback for the envelope sweeps (:class:`phugoid.sweep.StderrProgress`).
+        Progress callback for the envelope sweeps (:class:`phugoid.envelope.sweep.StderrProgress`).
     cap_form : {"8785C", "1797"}
         Short-period frequency criterion.
 
@@ -684,7 +683,6 @@ def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None
     Document
     """
     if not isinstance(aircraft, Aircraft):
-        from ..io.aircraft_toml import load_aircraft
 
         aircraft = load_aircraft(aircraft)
     if conditions is None:

@@ -10,7 +10,7 @@ import base64
 import html
 import struct
 
-from .document import Document, Figure, Note, Paragraph, Pre, Section, Table
+from phugoid.report.document import Document, Figure, Note, Paragraph, Pre, Section, Table
 
 __all__ = ["to_html"]
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import base64
 
-from .document import Document, Figure, Note, Paragraph, Pre, Section, Table
+from phugoid.report.document import Document, Figure, Note, Paragraph, Pre, Section, Table
 
 __all__ = ["to_markdown"]
 

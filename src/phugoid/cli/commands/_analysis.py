@@ -3,13 +3,13 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ...errors import PhugoidError
+from phugoid.errors import PhugoidError
 
 AXES = ("longitudinal", "lateral")
 
 
 def add_common(p, *, theta1=True, axes=True):
-    from ..common import add_aircraft_args
+    from phugoid.cli.common import add_aircraft_args
     add_aircraft_args(p, all_flag=False)
     if axes:
         p.add_argument("--axes", default="longitudinal", metavar="AXES",
@@ -29,7 +29,7 @@ def check_axes(axes):
 
 def load(args):
     """(aircraft, condition) with the --theta1 convention applied."""
-    from ... import load_aircraft
+    from phugoid import load_aircraft
     ac = load_aircraft(args.aircraft)
     cond = ac.condition(args.condition)
     t1 = getattr(args, "theta1", "gamma")

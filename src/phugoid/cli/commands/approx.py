@@ -1,10 +1,10 @@
 """`phugoid approx`: approximate modes against the exact ones (seed 003 Tables 4.1-4.3)."""
 from __future__ import annotations
 
-from ._analysis import add_common, check_axes, load
+from phugoid.cli.commands._analysis import add_common, check_axes, load
 
 NAME = "approx"
-HELP = "second-order (and lateral) mode approximations with % error against the exact modes"
+HELP = "second-order (and lateral) mode approximations with %% error against the exact modes"
 DESCRIPTION = (HELP + ". Methods: short period stengel, napolitano, literal, nelson; phugoid stengel, "
                "napolitano, literal, lanchester; lateral: roll literal, spiral residual and ratio, "
                "dutch roll beta_r, 3rd-order beta_p_r (see docs/analysis.md).")
@@ -15,8 +15,8 @@ def add_arguments(p):
 
 
 def run(args) -> int:
-    from ...approx import approximations
-    from ..common import dumps
+    from phugoid.linear.approx import approximations
+    from phugoid.cli.common import dumps
 
     ac, cond = load(args)
     table = approximations(ac, cond, axes=check_axes(args.axes))

@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..common import dumps
-from .trim import add_model_args, trim_from_args
+from phugoid.cli.common import dumps
+from phugoid.cli.commands.trim import add_model_args, trim_from_args
 
 NAME = "linearize"
 HELP = "linearise the nonlinear model at a trim point: F and G (numerical or Stengel's analytical)"
@@ -32,7 +32,7 @@ def _matrix(M, rows, cols):
 
 
 def run(args) -> int:
-    from ...linearize import linearize
+    from phugoid.nonlinear.linearize import linearize
 
     pt = trim_from_args(args)
     J = linearize(pt, form=args.form, method=args.method)

@@ -12,9 +12,9 @@ def add_arguments(p):
 
 
 def run(args) -> int:
-    from ...io.aircraft_toml import builtin_names, load_aircraft
-    from ..common import dumps
-    from ...units import FT
+    from phugoid.io.aircraft_toml import builtin_names, load_aircraft
+    from phugoid.cli.common import dumps
+    from phugoid.units import FT
 
     out = []
     for name in builtin_names():

@@ -5,7 +5,7 @@ import csv
 import io
 import sys
 
-from ..common import add_aircraft_args, dumps, selected_conditions
+from phugoid.cli.common import add_aircraft_args, dumps, selected_conditions
 
 NAME = "modes"
 HELP = "eigenvalues and named modes (short period, phugoid, dutch roll, roll, spiral)"
@@ -30,12 +30,12 @@ def add_arguments(p):
 def analyse(aircraft, cond, axes="both", lon_form="napolitano", lat_form="beta", free=()):
     """{"longitudinal": ModeTable, "lateral": ModeTable} (axes without data omitted).
 
-    ``free``: control surfaces free on their hinges (``phugoid.controls_free``).
+    ``free``: control surfaces free on their hinges (``phugoid.linear.controls_free``).
     """
-    from ...controls_free import free_lateral_model, free_longitudinal_model
-    from ...models import lateral_model, longitudinal_model
-    from ...modes import find_modes
-    from ...errors import ModelError
+    from phugoid.linear.controls_free import free_lateral_model, free_longitudinal_model
+    from phugoid.linear.forms import lateral_model, longitudinal_model
+    from phugoid.linear.modes import find_modes
+    from phugoid.errors import ModelError
 
     res = {}
     want = ("longitudinal", "lateral") if axes == "both" else (axes,)
@@ -63,13 +63,13 @@ def analyse(aircraft, cond, axes="both", lon_form="napolitano", lat_form="beta",
 
 
 def run(args) -> int:
-    from ... import load_aircraft
-    from ...io.tables import mode_table_text
+    from phugoid import load_aircraft
+    from phugoid.io.tables import mode_table_text
 
     ac = load_aircraft(args.aircraft)
     conds = selected_conditions(ac, args)
     if getattr(args, "elastic", False):
-        from ...aeroelastic import elastic_aircraft
+        from phugoid.linear.aeroelastic import elastic_aircraft
 
         ac = elastic_aircraft(ac, conditions=[c.name for c in conds])
         conds = [ac.condition(c.name) for c in conds]

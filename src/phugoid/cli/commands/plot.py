@@ -1,7 +1,7 @@
 """`phugoid plot`: figures of the linear model (pole map, mode shapes)."""
 from __future__ import annotations
 
-from ..common import add_aircraft_args
+from phugoid.cli.common import add_aircraft_args
 
 NAME = "plot"
 HELP = "figures: s-plane pole map (poles) or mode-shape phasor diagrams (shapes)"
@@ -21,10 +21,10 @@ def add_arguments(p):
 
 
 def run(args) -> int:
-    from ... import load_aircraft
-    from ...errors import PhugoidError
-    from .modes import analyse
-    from .simulate import protect_inputs, save_figure
+    from phugoid import load_aircraft
+    from phugoid.errors import PhugoidError
+    from phugoid.cli.commands.modes import analyse
+    from phugoid.cli.commands.simulate import protect_inputs, save_figure
 
     protect_inputs([("--out", args.out)], [("aircraft file", args.aircraft)])
     ac = load_aircraft(args.aircraft)
@@ -36,12 +36,12 @@ def run(args) -> int:
         raise PhugoidError(f"condition '{cond.name}' has no model data to plot")
     title = f"{ac.name} {cond.name}" + (f": {cond.title}" if cond.title else "")
     if args.kind == "poles":
-        from ...plotting import pole_map_plot
+        from phugoid.plotting import pole_map_plot
 
         tabs = list(tables.values())
         fig = pole_map_plot(tabs, labels=list(tables), title=f"Poles, {title}", annotate="all")
     else:
-        from ...plotting import mode_shape_plot
+        from phugoid.plotting import mode_shape_plot
 
         if len(tables) > 1:
             raise PhugoidError("mode shapes are drawn for one axis at a time: add --axes longitudinal "

@@ -7,7 +7,7 @@ import math
 import sys
 from typing import Any
 
-from ...errors import DataError, ModelError, PhugoidError, UnknownConditionError
+from phugoid.errors import DataError, ModelError, PhugoidError, UnknownConditionError
 
 NAME = "qualities"
 HELP = "flying-qualities verdicts (MIL-F-8785C) of one flight condition"
@@ -84,7 +84,7 @@ def _round(x: Any) -> Any:
 
 
 def run(args) -> int:
-    from ...qualities.mil_f_8785c import evaluate_modes, normalize_category, normalize_class
+    from phugoid.qualities.mil_f_8785c import evaluate_modes, normalize_category, normalize_class
 
     aircraft = _api("load_aircraft")(args.aircraft)
     cond = _condition(aircraft, args.condition)

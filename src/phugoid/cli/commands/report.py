@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import sys
 
-from ...errors import DataError
+from phugoid.errors import DataError
 
 NAME = "report"
 HELP = "dynamic-stability report (HTML or Markdown): modes, responses, flying qualities, envelope"
@@ -34,11 +34,11 @@ def add_arguments(p) -> None:
 
 
 def run(args) -> int:
-    from ... import load_aircraft
-    from ...qualities.mil_f_8785c import normalize_category, normalize_class
-    from ...report import build_report, check_output_path, write_report
-    from ...sweep import StderrProgress
-    from ..common import selected_conditions
+    from phugoid import load_aircraft
+    from phugoid.qualities.mil_f_8785c import normalize_category, normalize_class
+    from phugoid.report import build_report, check_output_path, write_report
+    from phugoid.envelope.sweep import StderrProgress
+    from phugoid.cli.common import selected_conditions
 
     fmt = args.format or ("markdown" if str(args.out).lower().endswith((".md", ".markdown")) else "html")
     ac = load_aircraft(args.aircraft)

@@ -1,7 +1,7 @@
 """`phugoid routh`: Routh-Hurwitz test of the characteristic equation."""
 from __future__ import annotations
 
-from ._analysis import add_common, check_axes, load
+from phugoid.cli.commands._analysis import add_common, check_axes, load
 
 NAME = "routh"
 HELP = "Routh-Hurwitz stability test of the characteristic equation (array, sign changes, diagnosis)"
@@ -12,8 +12,8 @@ def add_arguments(p):
 
 
 def run(args) -> int:
-    from ...transfer import condition_characteristic_equation
-    from ..common import dumps
+    from phugoid.linear.transfer import condition_characteristic_equation
+    from phugoid.cli.common import dumps
 
     ac, cond = load(args)
     ce = condition_characteristic_equation(ac, cond, check_axes(args.axes))

@@ -1,7 +1,7 @@
 """`phugoid sensitivity`: what drives a mode (eigenvalue sensitivities, ranked)."""
 from __future__ import annotations
 
-from ._analysis import add_common, load
+from phugoid.cli.commands._analysis import add_common, load
 
 NAME = "sensitivity"
 HELP = "eigenvalue sensitivities of a mode to derivatives, mass, inertia and speed, ranked"
@@ -21,9 +21,9 @@ def add_arguments(p):
 
 
 def run(args) -> int:
-    from ...sensitivity import KINDS, mode_sensitivities
-    from ...errors import PhugoidError
-    from ..common import dumps
+    from phugoid.linear.sensitivity import KINDS, mode_sensitivities
+    from phugoid.errors import PhugoidError
+    from phugoid.cli.common import dumps
 
     ac, cond = load(args)
     kinds = None

@@ -5,7 +5,7 @@ import math
 import sys
 from pathlib import Path
 
-from ..common import add_aircraft_args
+from phugoid.cli.common import add_aircraft_args
 
 NAME = "simulate"
 HELP = "time response to an input (doublet, step, seed 003 manoeuvre, CSV file, wind) or initial condition"
@@ -76,7 +76,7 @@ def _same_file(a: Path, b: Path) -> bool:
 
 def protect_inputs(outputs, inputs):
     """Refuse to write over a file the user gave as input (aircraft file, input CSV)."""
-    from ...errors import PhugoidError
+    from phugoid.errors import PhugoidError
 
     outs = [(flag, Path(o)) for flag, o in outputs if o and o != "-"]
     for flag, o in outs:
@@ -89,14 +89,14 @@ def protect_inputs(outputs, inputs):
 
 
 def _speed_factor(units):
-    from ...units import FT
+    from phugoid.units import FT
 
     return FT if units == "imperial" else 1.0
 
 
 def _to_si(value, unit, units, what):
     """A command-line number in display units (deg, deg/s, m/s or ft/s, m or ft) to SI."""
-    from ...errors import PhugoidError
+    from phugoid.errors import PhugoidError
 
     if unit in ("rad", "rad/s"):
         return math.radians(value)
@@ -108,7 +108,7 @@ def _to_si(value, unit, units, what):
 
 
 def _model(ac, cond, axes, form):
-    from ... import lateral_model, longitudinal_model
+    from phugoid import lateral_model, longitudinal_model
 
     if axes == "lateral":
         return lateral_model(ac, cond, form=form or "beta")
@@ -117,9 +117,9 @@ def _model(ac, cond, axes, form):
 
 def build_inputs(args, model, t):
     """{name: array [SI]} for the selected input source."""
-    from ...core import inputs as I
-    from ...errors import PhugoidError
-    from ...simulate import WIND_INPUTS
+    from phugoid.core import inputs as I
+    from phugoid.errors import PhugoidError
+    from phugoid.linear.response import WIND_INPUTS
 
     control = args.control or ("aileron" if model.axes == "lateral" else "elevator")
     if args.maneuver is not None:
@@ -128,7 +128,7 @@ def build_inputs(args, model, t):
         _, de = I.seed003_maneuver(args.maneuver)
         return {"elevator": de[:t.size]}, "elevator"
     if args.input_csv is not None:
-        from ...io.inputs_csv import read_input_csv
+        from phugoid.io.inputs_csv import read_input_csv
 
         tab = read_input_csv(args.input_csv, column=args.csv_column, unit=args.csv_unit)
         if args.control is None:
@@ -161,7 +161,7 @@ def build_inputs(args, model, t):
 
 
 def _x0(args, model):
-    from ...errors import PhugoidError
+    from phugoid.errors import PhugoidError
 
     x0 = {}
     for item in args.x0:
@@ -180,8 +180,8 @@ def _x0(args, model):
 def _time(args):
     import numpy as np
 
-    from ...core.inputs import seed003_time
-    from ...errors import PhugoidError
+    from phugoid.core.inputs import seed003_time
+    from phugoid.errors import PhugoidError
 
     if args.maneuver is not None:
         if args.dt is not None and abs(args.dt - 0.025) > 1e-12:
@@ -205,7 +205,7 @@ def _time(args):
 
 
 def summary_lines(th, units):
-    from ...plotting._common import display_units  # pure python, no matplotlib import
+    from phugoid.plotting._common import display_units  # pure python, no matplotlib import
 
     rows = [f"{th.name}: {th.t.size} samples, 0 .. {th.t[-1]:g} s",
             f"  {'variable':<12} {'unit':<6} {'peak':>12} {'at [s]':>9} {'final':>12}"]
@@ -220,9 +220,9 @@ def summary_lines(th, units):
 
 
 def run(args) -> int:
-    from ... import load_aircraft
-    from ...errors import PhugoidError
-    from ...simulate import simulate_linear
+    from phugoid import load_aircraft
+    from phugoid.errors import PhugoidError
+    from phugoid.linear.response import simulate_linear
 
     sources = [s for s in ("input", "maneuver", "input_csv") if getattr(args, s) is not None]
     if len(sources) > 1:
@@ -246,7 +246,7 @@ def run(args) -> int:
                                          f", {args.input} on {control}" if args.input else
                                          f", {Path(args.input_csv).name}" if args.input_csv else ", initial condition")
     if args.nonlinear:
-        from ...nonlinear import simulate_nonlinear
+        from phugoid.nonlinear.simulate import simulate_nonlinear
 
         if axes == "lateral":
             raise PhugoidError("--nonlinear simulates the longitudinal equations here; drop --axes lateral")
@@ -290,7 +290,7 @@ def run(args) -> int:
 
 
 def save_figure(fig, path):
-    from ...errors import PhugoidError
+    from phugoid.errors import PhugoidError
 
     try:
         fig.savefig(path, dpi=110)

@@ -1,7 +1,7 @@
 """`phugoid study`: modes against airspeed, altitude, mass, inertia or c.g. (seed 000's fighter tables)."""
 from __future__ import annotations
 
-from ._analysis import add_common, check_axes, load
+from phugoid.cli.commands._analysis import add_common, check_axes, load
 
 NAME = "study"
 HELP = "parameter study: modes against one or two varied inputs"
@@ -22,14 +22,14 @@ def add_arguments(p):
 
 
 def run(args) -> int:
-    from ...study import parameter_study, parse_range
-    from ..common import dumps
+    from phugoid.envelope.study import parameter_study, parse_range
+    from phugoid.cli.common import dumps
 
     ac, cond = load(args)
     v1 = parse_range(args.vary)
     v2 = parse_range(args.vary2) if args.vary2 else None
     if args.plot:
-        from .simulate import protect_inputs
+        from phugoid.cli.commands.simulate import protect_inputs
 
         protect_inputs([("--plot", args.plot)], [("aircraft file", ac.path or args.aircraft)])
     res = parameter_study(ac, cond, vary=v1, vary2=v2, axes=check_axes(args.axes), hold=args.hold)
@@ -40,8 +40,8 @@ def run(args) -> int:
     else:
         print(res.to_text())
     if args.plot:
-        from ...plotting.loci import loci_plot
-        from .simulate import save_figure
+        from phugoid.plotting.loci import loci_plot
+        from phugoid.cli.commands.simulate import save_figure
 
         save_figure(loci_plot(res), args.plot)
         if args.format != "json":

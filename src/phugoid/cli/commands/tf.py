@@ -1,7 +1,7 @@
 """`phugoid tf`: transfer functions, characteristic equation, gains."""
 from __future__ import annotations
 
-from ._analysis import add_common, check_axes, load
+from phugoid.cli.commands._analysis import add_common, check_axes, load
 
 NAME = "tf"
 HELP = "transfer functions output/input: numerator, denominator, zeros, poles, gain, DC gain"
@@ -20,10 +20,10 @@ def add_arguments(p):
 
 
 def run(args) -> int:
-    from ...transfer import (LAT_OUTPUTS, LON_OUTPUTS, condition_characteristic_equation, condition_model,
+    from phugoid.linear.transfer import (LAT_OUTPUTS, LON_OUTPUTS, condition_characteristic_equation, condition_model,
                              cramer_transfer_functions, output_names, transfer_function)
-    from ...errors import ModelError
-    from ..common import dumps
+    from phugoid.errors import ModelError
+    from phugoid.cli.common import dumps
 
     ac, cond = load(args)
     axes = check_axes(args.axes)

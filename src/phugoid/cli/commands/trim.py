@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 
-from ..common import add_aircraft_args, dumps
+from phugoid.cli.common import add_aircraft_args, dumps
 
 NAME = "trim"
 HELP = "trim the nonlinear model: level flight, climb/descent at --gamma-deg, coordinated turn"
@@ -31,10 +31,10 @@ def add_model_args(p):
 
 
 def trim_from_args(args):
-    from ... import load_aircraft
-    from ...nonlinear import nonlinear_model
-    from ...trim import trim
-    from ...units import FT
+    from phugoid import load_aircraft
+    from phugoid.nonlinear.model import nonlinear_model
+    from phugoid.nonlinear.trim import trim
+    from phugoid.units import FT
 
     ac = load_aircraft(args.aircraft)
     cond = ac.condition(args.condition)

@@ -19,7 +19,7 @@ F = df/dx, G = df/du, L = df/dw of the nonlinear equations.  Two ways:
     Stengel's term-by-term formulas (seed 000, "Sensitivity of velocity
     dynamics to state perturbations" and the following slides), with the
     thrust incidence i kept, evaluated with the coefficient partials of the
-    aerodynamic model (:meth:`phugoid.aero_model.AeroModel.longitudinal_partials`),
+    aerodynamic model (:meth:`phugoid.nonlinear.aero.AeroModel.longitudinal_partials`),
     then corrected for the alpha_dot derivatives (which the slides leave
     out) by solving the implicit equation: F = (I - a e_4^T)^-1 F_0 with
     a = (-D_ad/m, L_ad/(mV), M_ad/I_yy, -L_ad/(mV)), the force and moment per
@@ -28,7 +28,7 @@ F = df/dx, G = df/du, L = df/dw of the nonlinear equations.  Two ways:
 Disturbances are a wind along the trim stability axes (fixed in the earth):
 ``u_wind`` along the trim velocity (positive forward: a tailwind), ``w_wind``
 normal to it (positive down), ``v_wind`` to the right (12-state), all
-[m/s], as in :func:`phugoid.simulate.simulate_linear`.  For the hybrid form
+[m/s], as in :func:`phugoid.linear.response.simulate_linear`.  For the hybrid form
 the exact derivative differs from seed 000's shortcut df/dalpha_wind =
 -df/dalpha by the tilt of the lift and drag with the relative wind: row 1
 has (C_D_alpha - C_L) qbar S / m where -df/dalpha has (C_T sin(alpha + i) +
@@ -41,10 +41,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import ModelError
-from .linear_model import LinearModel
-from .nonlinear import UNITS, NonlinearModel, trim_axes_wind_to_earth as _wind_earth
-from .trim import TrimPoint, _alt
+from phugoid.errors import ModelError
+from phugoid.linear.model import LinearModel
+from phugoid.nonlinear.model import UNITS, NonlinearModel, trim_axes_wind_to_earth as _wind_earth
+from phugoid.nonlinear.trim import TrimPoint, _alt
 
 __all__ = ["Jacobians", "linearize", "central_difference", "step_sizes", "hybrid_jacobians",
            "linearize_batch"]
@@ -101,7 +101,7 @@ class Jacobians:
             object.__setattr__(self, k, a)
 
     def linear_model(self, *, with_disturbances: bool = False) -> LinearModel:
-        """The (F, G) pair as a :class:`~phugoid.linear_model.LinearModel`.
+        """The (F, G) pair as a :class:`~phugoid.linear.model.LinearModel`.
 
         For the 12-state form use :meth:`longitudinal` or :meth:`lateral`.
         With ``with_disturbances`` the L columns are appended to B.
@@ -217,7 +217,7 @@ def linearize(point: TrimPoint, *, form: str = "hybrid", method: str = "numerica
     Parameters
     ----------
     point : TrimPoint
-        From :func:`phugoid.trim.trim` (or :func:`phugoid.trim.reference_point`).
+        From :func:`phugoid.nonlinear.trim.trim` (or :func:`phugoid.nonlinear.trim.reference_point`).
     form : str
         ``"hybrid"`` (V, gamma, q, alpha; default), ``"body"``, ``"body6"``,
         ``"hybrid6"`` or ``"full"`` (12 states).
@@ -231,7 +231,7 @@ def linearize(point: TrimPoint, *, form: str = "hybrid", method: str = "numerica
     Jacobians
     """
     if not isinstance(point, TrimPoint):
-        raise ModelError(f"linearize needs a TrimPoint (from phugoid.trim.trim), got {type(point).__name__}")
+        raise ModelError(f"linearize needs a TrimPoint (from phugoid.nonlinear.trim.trim), got {type(point).__name__}")
     model = point.model
     states = model.states(form)
     if method == "analytical":

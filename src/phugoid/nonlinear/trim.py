@@ -41,8 +41,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import ModelError, TrimError
-from .nonlinear import FORMS, NonlinearModel, nonlinear_model
+from phugoid.errors import ModelError, TrimError
+from phugoid.nonlinear.model import FORMS, NonlinearModel, nonlinear_model
 
 __all__ = ["TrimPoint", "TrimGrid", "trim", "trim_grid", "trim_batch", "reference_point"]
 
@@ -143,7 +143,7 @@ class TrimPoint:
         return float(self.model.thrust.thrust(self.throttle, self.V, rho, self.V / a))
 
     def state(self, form: str = "hybrid") -> np.ndarray:
-        """The trim state in one of the model's forms (:data:`phugoid.nonlinear.FORMS`)."""
+        """The trim state in one of the model's forms (:data:`phugoid.nonlinear.model.FORMS`)."""
         if form not in FORMS:
             raise ModelError(f"unknown form '{form}'; expected one of {', '.join(FORMS)}")
         V, a, b = self.V, self.alpha, self.beta
@@ -269,7 +269,7 @@ def trim(model, condition=None, *, V=None, h=None, gamma: float = 0.0, turn_rate
     ----------
     model : NonlinearModel or Aircraft
         A model, or an aircraft (then ``condition`` and ``model_options``
-        build one with :func:`phugoid.nonlinear.nonlinear_model`).
+        build one with :func:`phugoid.nonlinear.model.nonlinear_model`).
     condition : str or FlightCondition, optional
         With an Aircraft: the condition whose data define the model.
     V : float, optional

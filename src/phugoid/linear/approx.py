@@ -1,7 +1,7 @@
 """Approximate (reduced-order) modes compared with the exact analysis.
 
 >>> import phugoid
->>> from phugoid.approx import approximations
+>>> from phugoid.linear.approx import approximations
 >>> ac = phugoid.load_aircraft("boeing747")
 >>> table = approximations(ac, "cruise_high")
 >>> round(table.get("short_period", "nelson").wn, 4)
@@ -9,7 +9,7 @@
 >>> round(table.get("phugoid", "napolitano").wn, 4)
 0.0464
 
-Every approximation carries a :class:`~phugoid.modes.Mode` (``result``),
+Every approximation carries a :class:`~phugoid.linear.modes.Mode` (``result``),
 built exactly as :func:`phugoid.find_modes` builds the exact ones, plus its
 percentage error against the exact mode of the same name.
 
@@ -44,12 +44,14 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .aircraft import Aircraft, FlightCondition
-from .core import approx as CA
-from .errors import ModelError
-from .linear_model import LinearModel
-from .models import dimensional_derivatives, lateral_model, longitudinal_model
-from .modes import Mode, ModeTable, _make_mode, find_modes, _r
+from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.core import approx as CA
+from phugoid.errors import ModelError
+from phugoid.linear.model import LinearModel
+from phugoid.linear.forms import dimensional_derivatives, lateral_model, longitudinal_model
+from phugoid.linear.modes import Mode, ModeTable, _make_mode, find_modes, _r
+from phugoid.io.schema import CONTROLS
+from phugoid.io.tables import render
 
 __all__ = ["Approximation", "ApproximationTable", "approximations", "approximations_from_model",
            "napolitano_derivatives", "METHODS"]
@@ -105,7 +107,7 @@ class Approximation:
     tau_s : float or None
         Time constant -1/lambda of a real-root approximation [s].
     result : Mode or None
-        The approximation as a :class:`~phugoid.modes.Mode` (None when an
+        The approximation as a :class:`~phugoid.linear.modes.Mode` (None when an
         approximate pair splits into two real roots).
     exact : Mode or None
         The exact mode of the same name (None if the exact analysis has none).
@@ -187,7 +189,6 @@ class ApproximationTable:
                 "approximations": [a.to_dict() for a in self.approximations]}
 
     def to_text(self) -> str:
-        from .io.tables import render
 
         def f(x, spec="{:.4f}"):
             return "-" if x is None or not math.isfinite(x) else spec.format(x)
@@ -256,7 +257,6 @@ def napolitano_derivatives(aircraft: Aircraft, condition) -> dict | None:
         mta = qS * c * nd.get("CmT_alpha", 0.0) / Iy
         out.update(Xu=out["Xu"] - xtu, XTu=xtu, Mu=out["Mu"] - mtu, MTu=mtu, Malpha=out["Malpha"] - mta,
                    MTalpha=mta)
-    from .io.schema import CONTROLS
     ctrl = {}
     for s, (name, ax) in CONTROLS.items():
         if ax == "longitudinal" and f"Z_{s}" in d:

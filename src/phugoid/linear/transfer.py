@@ -1,7 +1,7 @@
 """Characteristic equation and transfer functions of the linear models.
 
 >>> import phugoid
->>> from phugoid.transfer import condition_transfer_function
+>>> from phugoid.linear.transfer import condition_transfer_function
 >>> ac = phugoid.load_aircraft("boeing747")
 >>> tf = condition_transfer_function(ac, "cruise_high", output="alpha", input="elevator")
 >>> len(tf.numerator), len(tf.denominator)
@@ -48,12 +48,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .aircraft import Aircraft, FlightCondition
-from .core import cramer as CC
-from .errors import ModelError
-from .linear_model import LinearModel
-from .models import lateral_model, longitudinal_model
-from .modes import _r
+from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.core import cramer as CC
+from phugoid.errors import ModelError
+from phugoid.linear.model import LinearModel
+from phugoid.linear.forms import lateral_model, longitudinal_model
+from phugoid.linear.modes import _r
+from phugoid.linear.approx import napolitano_derivatives
+from phugoid.core.routh import routh_hurwitz
 
 __all__ = ["TransferFunction", "CharacteristicEquation", "SteadyState", "LON_OUTPUTS", "LAT_OUTPUTS",
            "WIND_INPUTS", "output_row", "with_wind_inputs", "transfer_function", "transfer_functions",
@@ -187,7 +189,6 @@ class CharacteristicEquation:
 
     def routh(self):
         """The Routh-Hurwitz test of the polynomial (:func:`phugoid.core.routh.routh_hurwitz`)."""
-        from .core.routh import routh_hurwitz
         return routh_hurwitz(self.coefficients)
 
     def to_dict(self) -> dict:
@@ -417,7 +418,6 @@ def condition_characteristic_equation(aircraft: Aircraft, condition, axes: str =
     cond = _cond(aircraft, condition)
     ce = characteristic_equation(condition_model(aircraft, cond, axes, wind=False))
     if axes == "longitudinal":
-        from .approx import napolitano_derivatives
         nd = napolitano_derivatives(aircraft, cond)
         if nd is not None:
             k = {key: v for key, v in nd.items() if key != "controls"}
@@ -450,7 +450,6 @@ def cramer_transfer_functions(aircraft: Aircraft, condition, *, input: str = "el
         for the monic denominator of :func:`transfer_function`).
     """
     cond = _cond(aircraft, condition)
-    from .approx import napolitano_derivatives
     nd = napolitano_derivatives(aircraft, cond)
     if nd is None:
         raise ModelError(f"condition '{cond.name}' has no stability-axis derivatives; Cramer's closed form "

@@ -33,155 +33,13 @@ The data live in the aircraft file's ``[controls.aeroelastic]`` table
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
-from types import MappingProxyType
+from dataclasses import replace
 from typing import Mapping
 
-import numpy as np
-
-from .aircraft import Aircraft, FlightCondition
-from .errors import DataError, ModelError
-
-#: ratio rows of XV-5A Tables 3.1 (M-T) and 3.2 (empennage), elastic/rigid
-RATIO_NAMES = {
-    "MT_alpha_OL": "zero-lift angle of attack, model minus tail (trim only; not applied to derivatives)",
-    "MT_Cm_OL": "zero-lift pitching moment, model minus tail (trim only; not applied to derivatives)",
-    "MT_CL_alpha": "lift-curve slope, model minus tail (also its C_L_q and C_m_q, proportional to it)",
-    "MT_Cm_alpha": "pitch stiffness, model minus tail, at the aircraft's c.g.",
-    "MT_Cl_p": "roll damping, model minus tail",
-    "MT_Cl_da": "aileron effectiveness C_l_da",
-    "HT_CL_alpha": "horizontal-tail lift-curve slope: the tail parts of C_L_alpha, C_m_alpha, C_L_q, C_m_q, "
-                   "C_L_alphadot, C_m_alphadot",
-    "HT_CL_de": "elevator effectiveness: C_L_de and C_m_de",
-    "VT_CY_beta": "vertical-tail side force slope: the fin parts of C_Y_beta, C_n_beta, C_l_beta, C_Y_r, "
-                  "C_n_r, C_l_r, C_l_p",
-    "VT_CY_p": "fin part of C_Y_p",
-    "VT_Cn_p": "fin part of C_n_p",
-    "VT_CY_dr": "rudder side force C_Y_dr",
-    "VT_Cn_dr": "rudder effectiveness C_n_dr",
-    "VT_Cl_dr": "rudder rolling moment C_l_dr",
-}
-
-COMPONENTS = ("MT", "HT", "VT", "rigid")
-
-_HT = ("CL_alpha", "Cm_alpha", "CL_q", "Cm_q", "CL_alphadot", "Cm_alphadot")
-_VT = ("CY_beta", "Cn_beta", "Cl_beta", "CY_r", "Cn_r", "Cl_r", "Cl_p")
-
-#: (derivative, component) -> ratio row (report section 3.1, 3.2)
-COMPONENT_RATIO = {
-    ("CL_alpha", "MT"): "MT_CL_alpha", ("Cm_alpha", "MT"): "MT_Cm_alpha",
-    ("CL_q", "MT"): "MT_CL_alpha", ("Cm_q", "MT"): "MT_CL_alpha",
-    **{(d, "HT"): "HT_CL_alpha" for d in _HT},
-    ("CL_de", "HT"): "HT_CL_de", ("Cm_de", "HT"): "HT_CL_de",
-    **{(d, "VT"): "VT_CY_beta" for d in _VT},
-    ("CY_p", "VT"): "VT_CY_p", ("Cn_p", "VT"): "VT_Cn_p",
-    ("Cl_p", "MT"): "MT_Cl_p",
-    ("CY_dr", "VT"): "VT_CY_dr", ("Cn_dr", "VT"): "VT_Cn_dr", ("Cl_dr", "VT"): "VT_Cl_dr",
-    ("Cl_da", "MT"): "MT_Cl_da",
-}
-
-#: component that receives the part of a derivative not given explicitly
-REST_COMPONENT = {
-    **{d: "HT" for d in _HT}, "CL_de": "HT", "Cm_de": "HT",
-    "Cl_p": "MT", "Cl_da": "MT", "CY_dr": "VT", "Cn_dr": "VT", "Cl_dr": "VT",
-    "CY_beta": "rigid", "Cn_beta": "rigid", "Cl_beta": "rigid", "CY_r": "rigid", "Cn_r": "rigid",
-    "Cl_r": "rigid", "CY_p": "rigid", "Cn_p": "rigid",
-}
-
-#: allowed part keys, "<derivative>_<component>"
-PART_KEYS = tuple(sorted({f"{d}_{c}" for (d, c) in COMPONENT_RATIO} | {f"{d}_rigid" for d in REST_COMPONENT}))
-
-
-@dataclass(frozen=True)
-class ElasticRatios:
-    """Elastic/rigid ratio tables on a Mach x altitude grid.
-
-    Attributes
-    ----------
-    mach : tuple of float
-        Tabulated Mach numbers, increasing.
-    altitude : tuple of float
-        Tabulated altitudes [m], increasing.
-    rows : mapping of str to ndarray (n_altitude, n_mach)
-        One table per ratio name (:data:`RATIO_NAMES`).
-    """
-
-    mach: tuple
-    altitude: tuple
-    rows: Mapping[str, np.ndarray] = field(default_factory=dict)
-
-    def __post_init__(self):
-        m = tuple(float(x) for x in self.mach)
-        h = tuple(float(x) for x in self.altitude)
-        for name, axis in (("mach", m), ("altitude", h)):
-            if not axis or any(b <= a for a, b in zip(axis, axis[1:])):
-                raise DataError(f"ratio grid '{name}' must be a non-empty increasing list")
-        rows = {}
-        for k, v in dict(self.rows).items():
-            a = np.array(v, dtype=float).reshape(len(h), len(m))
-            a.setflags(write=False)
-            rows[k] = a
-        object.__setattr__(self, "mach", m)
-        object.__setattr__(self, "altitude", h)
-        object.__setattr__(self, "rows", MappingProxyType(rows))
-
-    def at(self, mach: float, altitude: float) -> dict:
-        """Every ratio at (``mach`` [-], ``altitude`` [m]), bilinear between tabulated points.
-
-        Raises
-        ------
-        ModelError
-            The point lies outside the tabulated grid (no extrapolation).
-        """
-        wm = _weights(self.mach, mach, "Mach", "{:g}")
-        wh = _weights(self.altitude, altitude, "altitude", "{:.0f} m")
-        return {k: float(wh @ v @ wm) for k, v in self.rows.items()}
-
-
-def _weights(axis, x, what, fmt):
-    axis = np.asarray(axis)
-    tol = 1e-6 * max(1.0, float(np.max(np.abs(axis))))
-    if not (math.isfinite(x) and axis[0] - tol <= x <= axis[-1] + tol):
-        rng = fmt.format(axis[0]) if len(axis) == 1 else f"{fmt.format(axis[0])} to {fmt.format(axis[-1])}"
-        raise ModelError(f"elastic/rigid ratios are tabulated for {what} {rng}; {fmt.format(x)} is outside "
-                         f"(no extrapolation)")
-    w = np.zeros(len(axis))
-    if len(axis) == 1:
-        w[0] = 1.0
-        return w
-    x = min(max(x, axis[0]), axis[-1])
-    j = int(np.clip(np.searchsorted(axis, x, side="right") - 1, 0, len(axis) - 2))
-    t = (x - axis[j]) / (axis[j + 1] - axis[j])
-    w[j], w[j + 1] = 1.0 - t, t
-    return w
-
-
-@dataclass(frozen=True)
-class AeroelasticData:
-    """An aircraft's aeroelastic data (``[controls.aeroelastic]``).
-
-    Attributes
-    ----------
-    ratios : ElasticRatios
-    parts : mapping of condition name to mapping of part key to float
-        Components of derivatives, ``"<derivative>_<component>"`` (e.g.
-        ``CL_alpha_MT``), per rad, rates per c/2V, in the same state (rigid
-        or elastic) as the conditions' derivatives.
-    state : str
-        ``"rigid"`` or ``"elastic"``: what the conditions' derivatives are.
-    source, notes : str
-    """
-
-    ratios: ElasticRatios
-    parts: Mapping[str, Mapping[str, float]] = field(default_factory=dict)
-    state: str = "rigid"
-    source: str = ""
-    notes: str = ""
-
-    def __post_init__(self):
-        object.__setattr__(self, "parts", MappingProxyType({k: MappingProxyType(dict(v))
-                                                            for k, v in dict(self.parts).items()}))
-
+from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.errors import DataError, ModelError
+from phugoid.surfaces import (COMPONENT_RATIO, COMPONENTS, PART_KEYS, RATIO_NAMES,  # noqa: F401
+                               REST_COMPONENT, AeroelasticData, ElasticRatios)
 
 def correct_derivatives(derivatives: Mapping, ratios: Mapping, parts: Mapping | None = None, *,
                         inverse: bool = False) -> dict:
@@ -255,9 +113,11 @@ def correct_derivatives(derivatives: Mapping, ratios: Mapping, parts: Mapping | 
 
 def aeroelastic_data(aircraft: Aircraft) -> AeroelasticData:
     """The aircraft's ``[controls.aeroelastic]`` data (DataError if it has none)."""
-    from .controls_free import controls_data
-
-    data = controls_data(aircraft).aeroelastic
+    if aircraft.controls is None:
+        raise DataError("no [controls] table: controls-free and aeroelastic analyses need the "
+                        "hinge-moment data of docs/aircraft-format.md", source=aircraft.path or aircraft.name,
+                        key="controls")
+    data = aircraft.controls.aeroelastic
     if data is None:
         raise DataError("no [controls.aeroelastic] table with elastic/rigid ratios "
                         "(see docs/aircraft-format.md)", source=aircraft.path or aircraft.name,
@@ -281,16 +141,10 @@ def _convert(aircraft, data, conditions, inverse):
         if parts:
             new_parts[n] = parts
     new_state = "rigid" if inverse else "elastic"
-    extra = dict(aircraft.extra)
-    ctl = dict(extra.get("controls", {}))
-    ae = dict(ctl.get("aeroelastic", {}))
-    ae["derivatives"] = new_state
-    ae["parts"] = new_parts   # the parts follow the derivatives into the new state
-    ctl["aeroelastic"] = ae
-    extra["controls"] = ctl
-    label = "rigid airframe (phugoid.aeroelastic, inverse of the elastic/rigid ratios)" if inverse \
-        else "elastic airframe (phugoid.aeroelastic, elastic/rigid ratios)"
-    return replace(aircraft, conditions=tuple(out), extra=extra,
+    controls = replace(aircraft.controls, aeroelastic=replace(data, state=new_state, parts=new_parts))
+    label = "rigid airframe (phugoid.linear.aeroelastic, inverse of the elastic/rigid ratios)" if inverse \
+        else "elastic airframe (phugoid.linear.aeroelastic, elastic/rigid ratios)"
+    return replace(aircraft, conditions=tuple(out), controls=controls,
                    title=f"{aircraft.title}; {label}" if aircraft.title else label)
 
 
@@ -311,7 +165,7 @@ def _convert_condition(aircraft, cond: FlightCondition, data: AeroelasticData, i
     except DataError as exc:
         raise DataError(str(exc), source=aircraft.path or aircraft.name, condition=cond.name) from None
     what = "rigid" if inverse else "elastic"
-    title = f"{cond.title} [{what}, phugoid.aeroelastic]" if cond.title else f"{what} airframe"
+    title = f"{cond.title} [{what}, phugoid.linear.aeroelastic]" if cond.title else f"{what} airframe"
     return replace(cond, derivatives=d, title=title), new_parts
 
 

@@ -10,12 +10,12 @@ import math
 
 import numpy as np
 
-from .aircraft import Aircraft, FlightCondition
-from .core import derivatives as CD
-from .core import linear as CL
-from .errors import ModelError
-from .io.schema import CONTROLS
-from .linear_model import LinearModel
+from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.core import derivatives as CD
+from phugoid.core import linear as CL
+from phugoid.errors import ModelError
+from phugoid.io.schema import CONTROLS
+from phugoid.linear.model import LinearModel
 
 LON_FORMS = ("napolitano", "stability", "body", "hybrid", "sixth", "matrix")
 LAT_FORMS = ("beta", "v", "fifth", "matrix")

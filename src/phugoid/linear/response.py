@@ -13,10 +13,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .core.lsim import lsim_zoh, uniform_step
-from .errors import DataError, ModelError, PhugoidError
-from .linear_model import LinearModel
-from .units import FT, LBF
+from phugoid.core.lsim import lsim_zoh, uniform_step
+from phugoid.errors import DataError, ModelError, PhugoidError
+from phugoid.linear.model import LinearModel
+from phugoid.units import FT, LBF
 
 __all__ = ["TimeHistory", "simulate_linear", "initial_condition_responses",
            "WIND_INPUTS", "DERIVED_OUTPUTS", "column_name"]
@@ -252,7 +252,7 @@ class TimeHistory:
 
     def plot(self, **kwargs):
         """Time-history grid; see :func:`phugoid.plotting.time_history_plot`."""
-        from .plotting import time_history_plot
+        from phugoid.plotting import time_history_plot
 
         return time_history_plot(self, **kwargs)
 

@@ -1,7 +1,7 @@
 """Controls-free linear models: elevator, rudder and aileron (or aileron tab) free on their hinges.
 
 The hinge equation of each free surface is added as a degree of freedom to
-the controls-fixed model of :mod:`phugoid.models` (XV-5A report, GE
+the controls-fixed model of :mod:`phugoid.linear.forms` (XV-5A report, GE
 R64FPD151, appendix 6.4; derivation in ``docs/controls-free.md``)::
 
     delta_ddot + (airframe angular acceleration about the hinge)
@@ -16,10 +16,10 @@ Models get two extra states per free surface, ``delta_X`` [rad] and
 ``delta_X_dot`` [rad/s] (X = e, r, a); the surface's deflection input is
 replaced by the applied hinge moment ``<surface>_hinge_moment`` [N m].
 :func:`phugoid.find_modes` names the control-surface modes ``elevator``,
-``rudder`` and ``aileron`` (via :func:`surface_modes`).
+``rudder`` and ``aileron`` (via :func:`phugoid.linear.modes.surface_modes`).
 
 >>> import phugoid
->>> from phugoid.controls_free import free_longitudinal_model
+>>> from phugoid.linear.controls_free import free_longitudinal_model
 >>> ac = phugoid.load_aircraft("xv5a")
 >>> t = phugoid.find_modes(free_longitudinal_model(ac, "m06_sl"))
 >>> round(t["elevator"].eigenvalue.real, 1)  # XV-5A Table 3.9: -77.4
@@ -28,126 +28,21 @@ replaced by the applied hinge moment ``<surface>_hinge_moment`` [N m].
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
-from types import MappingProxyType
-from typing import Mapping
+from dataclasses import replace
 
 import numpy as np
 
-from .aircraft import Aircraft, FlightCondition
-from .core import controls_free as CF
-from .errors import DataError, ModelError
-from .linear_model import LinearModel
+from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.core import controls_free as CF
+from phugoid.errors import DataError, ModelError
+from phugoid.linear.model import LinearModel
+from phugoid.surfaces import SURFACE_STATES, Controls, HingeSurface  # noqa: F401 (re-exported)
+from phugoid.linear.forms import longitudinal_model
+from phugoid.linear.forms import lateral_model
 
-#: surface name -> (deflection state, rate state, axes)
-SURFACE_STATES = {
-    "elevator": ("delta_e", "delta_e_dot", "longitudinal"),
-    "rudder": ("delta_r", "delta_r_dot", "lateral"),
-    "aileron": ("delta_a", "delta_a_dot", "lateral"),
-}
 SURFACES = tuple(SURFACE_STATES)
 LON_FREE_FORMS = ("napolitano", "stability", "body", "hybrid")
 LAT_FREE_FORMS = ("beta", "v")
-
-
-@dataclass(frozen=True)
-class HingeSurface:
-    """Hinge-moment data of one control surface, in SI units and radians.
-
-    Attributes
-    ----------
-    name : str
-        ``"elevator"``, ``"rudder"`` or ``"aileron"``.
-    area : float
-        Area aft of the hinge line of the free surface S_s [m^2] (the tab's
-        for ``free = "tab"``).
-    chord : float
-        Mean chord of that area c_s [m]; normalises the rate derivatives
-        (x c_s / 2U0).
-    inertia : float
-        Mass moment of inertia about the hinge line I_s [kg m^2].
-    mach : tuple of float
-        Mach numbers at which the derivatives are tabulated; empty when each
-        derivative is a single Mach-independent value.
-    derivatives : mapping of str to tuple of float
-        Hinge-moment derivatives [per rad], one value per ``mach`` (or one).
-    free : str
-        ``"surface"``: the surface itself floats; ``"tab"``: the aileron
-        follows its free tab through ``gearing`` (XV-5A).
-    gearing : float
-        d(delta_a)/d(delta_t) [-] for ``free = "tab"`` (1 otherwise).
-    source, notes : str
-    """
-
-    name: str
-    area: float
-    chord: float
-    inertia: float
-    mach: tuple = ()
-    derivatives: Mapping[str, tuple] = field(default_factory=dict)
-    free: str = "surface"
-    gearing: float = 1.0
-    source: str = ""
-    notes: str = ""
-
-    def __post_init__(self):
-        object.__setattr__(self, "mach", tuple(float(m) for m in self.mach))
-        object.__setattr__(self, "derivatives", MappingProxyType(
-            {k: tuple(float(x) for x in np.atleast_1d(v)) for k, v in dict(self.derivatives).items()}))
-
-    @property
-    def axes(self) -> str:
-        return SURFACE_STATES[self.name][2]
-
-    def at(self, mach: float) -> dict:
-        """Hinge-moment derivatives at Mach ``mach`` [-], linear in Mach between tabulated values.
-
-        Raises
-        ------
-        ModelError
-            ``mach`` outside the tabulated range.
-        """
-        if not self.mach:
-            return {k: v[0] for k, v in self.derivatives.items()}
-        lo, hi = self.mach[0], self.mach[-1]
-        tol = 1e-6 * max(1.0, abs(hi))
-        if not (math.isfinite(mach) and lo - tol <= mach <= hi + tol):
-            rng = f"Mach {lo:g}" if lo == hi else f"Mach {lo:g} to {hi:g}"
-            raise ModelError(f"{self.name} hinge-moment derivatives are tabulated for {rng} only; "
-                             f"the condition is at Mach {mach:.4g} (extend [controls.{self.name}] mach)")
-        m = min(max(mach, lo), hi)
-        if len(self.mach) == 1:
-            return {k: v[0] for k, v in self.derivatives.items()}
-        return {k: (v[0] if len(v) == 1 else float(np.interp(m, self.mach, v)))
-                for k, v in self.derivatives.items()}
-
-
-@dataclass(frozen=True)
-class Controls:
-    """The parsed ``[controls]`` table of an aircraft file.
-
-    Attributes
-    ----------
-    surfaces : mapping of str to HingeSurface
-    aeroelastic : phugoid.aeroelastic.AeroelasticData or None
-    source, notes : str
-    """
-
-    surfaces: Mapping[str, HingeSurface] = field(default_factory=dict)
-    aeroelastic: object = None
-    source: str = ""
-    notes: str = ""
-
-    def __post_init__(self):
-        object.__setattr__(self, "surfaces", MappingProxyType(dict(self.surfaces)))
-
-    def surface(self, name: str, *, where: str = "") -> HingeSurface:
-        if name not in self.surfaces:
-            have = ", ".join(self.surfaces) or "none"
-            raise DataError(f"no hinge-moment data for the {name}: add a [controls.{name}] table "
-                            f"(has: {have}; see docs/aircraft-format.md)", source=where or None,
-                            key=f"controls.{name}")
-        return self.surfaces[name]
 
 
 def controls_data(aircraft: Aircraft) -> Controls:
@@ -158,14 +53,11 @@ def controls_data(aircraft: Aircraft) -> Controls:
     DataError
         No ``[controls]`` table, or an invalid one (unknown key, wrong type ...).
     """
-    from .io.controls import parse_controls
-
-    raw = aircraft.extra.get("controls")
-    if raw is None:
+    if aircraft.controls is None:
         raise DataError("no [controls] table: controls-free and aeroelastic analyses need the "
                         "hinge-moment data of docs/aircraft-format.md", source=aircraft.path or aircraft.name,
                         key="controls")
-    return parse_controls(raw, system=aircraft.units, source=aircraft.path or aircraft.name)
+    return aircraft.controls
 
 
 def _resolve(aircraft, condition) -> FlightCondition:
@@ -257,7 +149,6 @@ def free_longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "
     K_e c_e/(2 U0) C_h (rates), K_e = q0 (S c)_e / I_e.  Derivation and the
     locked-surface reduction: ``docs/controls-free.md``.
     """
-    from .models import longitudinal_model
 
     cond = _resolve(aircraft, condition)
     if form not in LON_FREE_FORMS:
@@ -311,7 +202,6 @@ def free_lateral_model(aircraft: Aircraft, condition=None, *, surfaces=("rudder"
     tab hinge-moment derivatives are the differential ones (left minus right
     tab), as the report's C_h_t_beta = -2 Gamma C_h_t_alpha implies.
     """
-    from .models import lateral_model
 
     cond = _resolve(aircraft, condition)
     if isinstance(surfaces, str):
@@ -366,66 +256,4 @@ def controls_free_model(aircraft: Aircraft, condition=None, *, free, form: str |
 
 
 # ---------------------------------------------------------------------------
-# Mode naming hook used by phugoid.modes.find_modes
-def surface_modes(model: LinearModel, vals, vecs, exclude=()):
-    """Modes of the free control surfaces of ``model`` and the eigenvalue indices they use.
-
-    Parameters
-    ----------
-    model : LinearModel
-    vals : ndarray (n,)
-        Eigenvalues of ``model.A`` [1/s].
-    vecs : ndarray (n, n)
-        Right eigenvectors (columns).
-    exclude : iterable of int
-        Indices already named (neutral roots).
-
-    Returns
-    -------
-    modes : list of Mode
-        One mode named after the surface (``elevator``, ``rudder``,
-        ``aileron``) per free surface: the pair with the largest participation
-        of the surface's states (two real roots, each a mode of that name with
-        a note, when the surface motion is aperiodic).
-    used : set of int
-
-    Notes
-    -----
-    Participation factors (:func:`phugoid.core.controls_free.participation`)
-    are unit-independent, so a deflection in rad and a speed in m/s compare
-    fairly.  A model without surface states returns ``([], set())``.
-    """
-    present = [(name, st, sd) for name, (st, sd, _) in SURFACE_STATES.items()
-               if st in model.states and sd in model.states]
-    if not present:
-        return [], set()
-    from .modes import OSCILLATORY_TOL, _make_mode
-
-    vals = np.asarray(vals)
-    P = CF.participation(vecs)
-    scale = max(1.0, float(np.max(np.abs(vals))))
-    used = set(int(i) for i in exclude)
-    out = []
-    states = model.states
-    for name, st, sd in present:
-        rows = [states.index(st), states.index(sd)]
-        score = P[rows].sum(axis=0)
-        order = [int(i) for i in np.argsort(-score) if int(i) not in used]
-        if not order:
-            break
-        i = order[0]
-        lam = complex(vals[i])
-        if abs(lam.imag) > OSCILLATORY_TOL * scale:
-            j = min((k for k in order[1:]), key=lambda k: abs(vals[k] - lam.conjugate()))
-            pos = i if lam.imag > 0 else j
-            lp = complex(vals[pos])
-            out.append(_make_mode(name, [lp, lp.conjugate()], vecs[:, pos], states, (st, sd)))
-            used |= {i, j}
-        else:
-            reals = [k for k in order if abs(complex(vals[k]).imag) <= OSCILLATORY_TOL * scale]
-            idx = reals[:2]
-            for k in idx:
-                out.append(_make_mode(name, [complex(vals[k].real, 0.0)], vecs[:, k], states, (st, sd),
-                                      note=f"real root: the {name} motion is aperiodic"))
-            used |= set(idx)
-    return out, used
+# Mode naming hook used by phugoid.linear.modes.find_modes

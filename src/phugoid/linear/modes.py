@@ -12,9 +12,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .core import eigen as E
-from .linear_model import LinearModel
-from .units import DEG, FT
+from phugoid.core import controls_free as CF
+from phugoid.core import eigen as E
+from phugoid.io.tables import mode_table_text
+from phugoid.linear.model import LinearModel
+from phugoid.surfaces import SURFACE_STATES
+from phugoid.units import DEG, FT
 
 OSCILLATORY_TOL = 1e-9
 
@@ -166,7 +169,6 @@ class ModeTable:
                 "modes": [m.to_dict() for m in self.modes]}
 
     def __repr__(self) -> str:
-        from .io.tables import mode_table_text
         return mode_table_text(self)
 
 
@@ -256,7 +258,7 @@ def find_modes(model: LinearModel) -> ModeTable:
     split.  Lateral: the pair with the largest sideslip content is the dutch
     roll; of the real roots the fastest is the roll mode and the slowest the
     spiral.  Zero roots of the 5th/6th-order forms are named by their state.
-    Models with free control surfaces (:mod:`phugoid.controls_free`) first set
+    Models with free control surfaces (:mod:`phugoid.linear.controls_free`) first set
     aside the surface modes (``elevator``, ``rudder``, ``aileron``) by
     participation factor; the airframe modes are then named as above.
     """
@@ -268,8 +270,7 @@ def find_modes(model: LinearModel) -> ModeTable:
     modes = []
     for i in neutral_idx:
         modes.append(_make_mode(_neutral_name(model, vecs[:, i]), [complex(vals[i].real, 0)], vecs[:, i], states, ()))
-    # free control surfaces (issue 6): their modes are named by phugoid.controls_free
-    from .controls_free import surface_modes
+    # free control surfaces (issue 6): their modes are named by phugoid.linear.controls_free
     surf, surf_idx = surface_modes(model, vals, vecs, exclude=neutral_idx)
     modes += surf
     keep = [i for i in range(len(vals)) if i not in neutral_idx and i not in surf_idx]
@@ -363,3 +364,65 @@ def _name_lateral(model, pairs, reals):
                                   note="real root: the dutch roll has split into real roots" if not pairs
                                   else "real root"))
     return out
+
+
+def surface_modes(model: LinearModel, vals, vecs, exclude=()):
+    """Modes of the free control surfaces of ``model`` and the eigenvalue indices they use.
+
+    Parameters
+    ----------
+    model : LinearModel
+    vals : ndarray (n,)
+        Eigenvalues of ``model.A`` [1/s].
+    vecs : ndarray (n, n)
+        Right eigenvectors (columns).
+    exclude : iterable of int
+        Indices already named (neutral roots).
+
+    Returns
+    -------
+    modes : list of Mode
+        One mode named after the surface (``elevator``, ``rudder``,
+        ``aileron``) per free surface: the pair with the largest participation
+        of the surface's states (two real roots, each a mode of that name with
+        a note, when the surface motion is aperiodic).
+    used : set of int
+
+    Notes
+    -----
+    Participation factors (:func:`phugoid.core.controls_free.participation`)
+    are unit-independent, so a deflection in rad and a speed in m/s compare
+    fairly.  A model without surface states returns ``([], set())``.
+    """
+    present = [(name, st, sd) for name, (st, sd, _) in SURFACE_STATES.items()
+               if st in model.states and sd in model.states]
+    if not present:
+        return [], set()
+    vals = np.asarray(vals)
+    P = CF.participation(vecs)
+    scale = max(1.0, float(np.max(np.abs(vals))))
+    used = set(int(i) for i in exclude)
+    out = []
+    states = model.states
+    for name, st, sd in present:
+        rows = [states.index(st), states.index(sd)]
+        score = P[rows].sum(axis=0)
+        order = [int(i) for i in np.argsort(-score) if int(i) not in used]
+        if not order:
+            break
+        i = order[0]
+        lam = complex(vals[i])
+        if abs(lam.imag) > OSCILLATORY_TOL * scale:
+            j = min((k for k in order[1:]), key=lambda k: abs(vals[k] - lam.conjugate()))
+            pos = i if lam.imag > 0 else j
+            lp = complex(vals[pos])
+            out.append(_make_mode(name, [lp, lp.conjugate()], vecs[:, pos], states, (st, sd)))
+            used |= {i, j}
+        else:
+            reals = [k for k in order if abs(complex(vals[k]).imag) <= OSCILLATORY_TOL * scale]
+            idx = reals[:2]
+            for k in idx:
+                out.append(_make_mode(name, [complex(vals[k].real, 0.0)], vecs[:, k], states, (st, sd),
+                                      note=f"real root: the {name} motion is aperiodic"))
+            used |= set(idx)
+    return out, used

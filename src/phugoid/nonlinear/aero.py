@@ -6,7 +6,7 @@ nonlinear behaviour, and user-supplied Python callables.
 :class:`ThrustModel` gives the thrust against throttle, airspeed and density.
 Both are built from one flight condition of an aircraft file by
 :meth:`AeroModel.from_condition` and :meth:`ThrustModel.from_condition`
-(or by :func:`phugoid.nonlinear.nonlinear_model`, which does both).
+(or by :func:`phugoid.nonlinear.model.nonlinear_model`, which does both).
 
 The build-up
 ------------
@@ -40,7 +40,7 @@ Axes: lift and drag are normal and opposite to the air-relative velocity
 projected on the plane of symmetry (stability axes at the current alpha);
 the side force is along body y; rolling and yawing moments are about the
 stability axes *of the reference condition* (body axes turned by alpha_ref),
-as the file's derivatives are; :class:`phugoid.nonlinear.NonlinearModel`
+as the file's derivatives are; :class:`phugoid.nonlinear.model.NonlinearModel`
 turns them into body axes.  The thrust acts along a line at
 ``incidence`` above the body x axis; by default ``incidence = -alpha_ref``,
 i.e. along the reference stability x axis, which is what Roskam's thrust
@@ -73,7 +73,7 @@ aeroelastic change).  The equations of motion themselves are exact
 their kinematics and only as good as the aerodynamic model in their forces.
 :attr:`AeroModel.validity` holds the ranges we regard as valid
 (alpha_ref +/- 8 deg, M_ref +/- 0.05 above M 0.6, table ranges where tables
-are given); :func:`phugoid.trim.trim` reports a trim outside them.
+are given); :func:`phugoid.nonlinear.trim.trim` reports a trim outside them.
 """
 from __future__ import annotations
 
@@ -85,8 +85,8 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from .errors import ModelError
-from .io.schema import CONTROLS
+from phugoid.errors import ModelError
+from phugoid.io.schema import CONTROLS
 
 __all__ = ["AeroModel", "ThrustModel", "AeroState", "Table1D", "Table2D",
            "LON_AERO_CONTROLS", "LAT_AERO_CONTROLS", "CONTROL_SUFFIX"]

@@ -3,7 +3,7 @@
 :func:`sweep` builds the linear models of an aircraft at every point of a
 grid of Mach number, altitude and, optionally, weight and c.g. position, in
 one vectorised pass per chunk of points, and names the modes of each point
-with the rules of :func:`phugoid.modes.find_modes`.
+with the rules of :func:`phugoid.linear.modes.find_modes`.
 
 Where the nondimensional derivatives come from
 -----------------------------------------------
@@ -52,16 +52,25 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .aircraft import Aircraft
-from .core import derivatives as CD
-from .core import eigen as E
-from .core import envelope as CE
-from .core import linear as CLin
-from .core import modal
-from .core.atmosphere import atmosphere
-from .errors import DataError, ModelError
-from .linear_model import LinearModel
-from .units import FT, LBF
+from phugoid.aircraft import Aircraft
+from phugoid.core import derivatives as CD
+from phugoid.core import eigen as E
+from phugoid.core import envelope as CE
+from phugoid.core import linear as CLin
+from phugoid.core import modal
+from phugoid.core.atmosphere import atmosphere
+from phugoid.errors import DataError, ModelError
+from phugoid.linear.model import LinearModel
+from phugoid.units import FT, LBF
+from phugoid.errors import TrimError
+from phugoid.nonlinear.linearize import linearize_batch
+from phugoid.nonlinear.model import nonlinear_model
+from phugoid.nonlinear.trim import trim_batch
+from phugoid.linear.modes import find_modes
+from phugoid.qualities.mil_f_8785c import evaluate_modes
+from phugoid.qualities.mil_f_8785c import MODES
+from phugoid.io.tables import render
+from phugoid.io.aircraft_toml import load_aircraft
 
 __all__ = ["sweep", "SweepResult", "ModeGrid", "TableData", "StderrProgress", "table_data",
            "METHODS", "MODE_AXIS"]
@@ -477,7 +486,7 @@ class SweepResult:
         return np.where(np.isin(code, _APERIODIC), lam.real, np.nan)
 
     def names(self, axis: str = "longitudinal") -> np.ndarray:
-        """Mode name of each root, as :func:`phugoid.modes.find_modes` names it (grid + (4,))."""
+        """Mode name of each root, as :func:`phugoid.linear.modes.find_modes` names it (grid + (4,))."""
         lut = np.array([modal.CODE_NAMES.get(i, "?") for i in range(max(modal.CODE_NAMES) + 1)], dtype=object)
         return lut[self.codes[axis]]
 
@@ -509,14 +518,12 @@ class SweepResult:
                            name=f"{self.aircraft}/{self.point_label(*idx)}", rho=float(self.rho[idx]))
 
     def mode_table(self, axis: str, i, j, k=0, l=0):
-        """:func:`phugoid.modes.find_modes` of one grid point (a :class:`~phugoid.modes.ModeTable`)."""
-        from .modes import find_modes
+        """:func:`phugoid.linear.modes.find_modes` of one grid point (a :class:`~phugoid.linear.modes.ModeTable`)."""
 
         return find_modes(self.model(axis, i, j, k, l))
 
     def qualities(self, i, j, k=0, l=0, *, aircraft_class=None, category=None, cap_form: str = "8785C"):
         """MIL-F-8785C verdicts at one grid point (:class:`~phugoid.qualities.QualityReport`)."""
-        from .qualities.mil_f_8785c import evaluate_modes
 
         cls = aircraft_class or self.aircraft_class
         cat = category or self.category
@@ -534,7 +541,6 @@ class SweepResult:
 
         0 where the mode was not graded (e.g. no data for its axis).
         """
-        from .qualities.mil_f_8785c import MODES
 
         qmode = "roll_mode" if mode == "roll" else mode
         if qmode not in MODES:
@@ -593,7 +599,6 @@ class SweepResult:
 
     def table_text(self, axis: str = "longitudinal", **kw) -> str:
         """Plain-text table like XV-5A Table 3.7 (see :meth:`table_rows`)."""
-        from .io.tables import render
 
         header, rows = self.table_rows(axis, **kw)
         title = f"{self.aircraft}: {axis} modes over the envelope ({self.describe()})"
@@ -734,10 +739,10 @@ def sweep(aircraft, *, mach, altitude, weight=None, dxcg=None, axes=None, method
     chunk : int
         Points per vectorised pass (bounds memory).
     trim : bool
-        Trim the nonlinear model (:func:`phugoid.nonlinear.nonlinear_model`,
+        Trim the nonlinear model (:func:`phugoid.nonlinear.model.nonlinear_model`,
         built from ``condition``) in level flight at every point with
-        :func:`phugoid.trim.trim_batch` and take the longitudinal matrices from
-        :func:`phugoid.linearize.linearize_batch` (central differences, hybrid
+        :func:`phugoid.nonlinear.trim.trim_batch` and take the longitudinal matrices from
+        :func:`phugoid.nonlinear.linearize.linearize_batch` (central differences, hybrid
         states, transformed exactly to (u, w, q, theta)), instead of the
         derivative build-up with C_L1 = W/(qbar S).  Needs ``method="hold"``
         (one condition defines the model); weight and c.g. grids are refused.
@@ -754,12 +759,11 @@ def sweep(aircraft, *, mach, altitude, weight=None, dxcg=None, axes=None, method
     and 5.3), state matrices from Etkin & Reid eqs. 4.9,18 and 4.9,19 (see
     ``builder``), all broadcast over the chunk; eigenvalues and mode names by
     :func:`phugoid.core.modal.modes4`, which follows
-    :func:`phugoid.modes.find_modes`.  Level flight, C_L1 = W/(qbar S); see
+    :func:`phugoid.linear.modes.find_modes`.  Level flight, C_L1 = W/(qbar S); see
     the module docstring for what is held.
     """
     t_start = time.perf_counter()
     if not isinstance(aircraft, Aircraft):
-        from .io.aircraft_toml import load_aircraft
 
         aircraft = load_aircraft(aircraft)
     if extrapolate not in ("hold", "linear"):
@@ -892,10 +896,6 @@ def sweep(aircraft, *, mach, altitude, weight=None, dxcg=None, axes=None, method
 
 def _trimmed_longitudinal(aircraft, condition, V, h):
     """(A (N, 4, 4) in (u, w, q, theta), alpha0 (N,)) from trimming the nonlinear model at each point."""
-    from .errors import TrimError
-    from .linearize import linearize_batch
-    from .nonlinear import nonlinear_model
-    from .trim import trim_batch
 
     nm = nonlinear_model(aircraft, condition)
     res = trim_batch(nm, V, h)

@@ -1,7 +1,7 @@
 """Mode sensitivities: what moves each eigenvalue, and by how much.
 
 >>> import phugoid
->>> from phugoid.sensitivity import mode_sensitivities
+>>> from phugoid.linear.sensitivity import mode_sensitivities
 >>> ac = phugoid.load_aircraft("boeing747")
 >>> table = mode_sensitivities(ac, "cruise_high", "phugoid")
 >>> table.ranked("zeta", kinds=("nondimensional",))[0].parameter
@@ -31,7 +31,7 @@ Parameter kinds:
 ``physical``
     ``mass`` [kg], ``Iy`` (``Ix``, ``Iz``) [kg m^2] and, for form-a data,
     ``V`` [m/s] (airspeed at constant altitude), through
-    :func:`phugoid.study.vary_condition` (nondimensional derivatives held,
+    :func:`phugoid.linear.conditions.vary_condition` (nondimensional derivatives held,
     trim recomputed: a heavier aircraft flies at a higher C_L1);
 ``matrix``
     the entries of the state matrix, d lambda/d A_ij (always available, also
@@ -44,12 +44,14 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .aircraft import Aircraft, FlightCondition
-from .core import sensitivity as CS
-from .errors import ModelError
-from .io.schema import DIM_LAT, DIM_LON, NONDIM_LAT, NONDIM_LON
-from .models import dimensional_derivatives, lateral_model, longitudinal_model
-from .modes import Mode, find_modes, _r
+from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.core import sensitivity as CS
+from phugoid.errors import ModelError
+from phugoid.io.schema import DIM_LAT, DIM_LON, NONDIM_LAT, NONDIM_LON
+from phugoid.linear.conditions import vary_condition
+from phugoid.linear.forms import dimensional_derivatives, lateral_model, longitudinal_model
+from phugoid.linear.modes import Mode, find_modes, _r
+from phugoid.io.tables import render
 
 __all__ = ["Sensitivity", "SensitivityTable", "mode_sensitivities", "finite_difference", "KINDS", "RANK_BY"]
 
@@ -184,7 +186,6 @@ class SensitivityTable:
                 "sensitivities": [s.to_dict() for s in self.ranked(by, kinds=kinds, top=top)]}
 
     def to_text(self, by: str | None = None, *, kinds=None, top=None) -> str:
-        from .io.tables import render
         by = by or self.default_rank()
         rows = []
         for k, s in enumerate(self.ranked(by, kinds=kinds, top=top), 1):
@@ -257,7 +258,6 @@ def _parameters(aircraft, cond, axes, kinds):
                         lambda x, k=k: _model(aircraft, replace(cond, form="dimensional", derivatives={**d, k: x},
                                                                 derivative_axes=daxes), axes).A))
     if "physical" in kinds and cond.form in ("nondimensional", "dimensional"):
-        from .study import vary_condition
         out.append(("mass", "physical", cond.mass, "kg",
                     lambda x: _model(aircraft, vary_condition(aircraft, cond, mass=x), axes).A))
         for k in (("Iy",) if lon else ("Ix", "Iz")):

@@ -5,7 +5,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .errors import ModelError
+from phugoid.errors import ModelError
 
 
 @dataclass(frozen=True)
