@@ -46,7 +46,7 @@ def model():
 
 def main():
     A, B, name = model()
-    t, de = I.seed003_maneuver("seed003-1")
+    t, de = I.b747_study_maneuver("b747-study-1")
     u = de[:, None]
     n, N = A.shape[0], t.size
     print(f"model: {name}, {n} states, {N} samples (dt = {t[1] - t[0]:g} s)")

@@ -11,7 +11,7 @@ altitude) is trimmed in level flight, linearised and its poles computed at
 * phugoid sequential: :func:`phugoid.nonlinear.trim.trim` (scipy least_squares on the
   trim-error cost) + :func:`phugoid.nonlinear.linearize.linearize` (central
   differences) + eigenvalues, one condition at a time;
-* phugoid batch: :func:`phugoid.nonlinear.trim.trim_batch` (vectorised Newton) +
+* phugoid batch: :func:`phugoid.nonlinear.grid.trim_batch` (vectorised Newton) +
   :func:`phugoid.nonlinear.linearize.linearize_batch` + batched eigenvalues, all 200
   at once (the figure the last line reports).
 
@@ -39,7 +39,8 @@ from phugoid.core import inputs as I
 from phugoid.nonlinear.linearize import linearize, linearize_batch
 from phugoid.nonlinear.model import nonlinear_model
 from phugoid.nonlinear.simulate import simulate_nonlinear
-from phugoid.nonlinear.trim import trim, trim_batch
+from phugoid.nonlinear.grid import trim_batch
+from phugoid.nonlinear.trim import trim
 
 
 from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)

@@ -1,5 +1,5 @@
 """Aeroelastic corrections (issue 6): elastic/rigid ratios of GE report R64FPD151 (XV-5A,
-seed 002) Tables 3.1 and 3.2, applied to derivatives by the expressions of its sections 3.1
+GE (1964)) Tables 3.1 and 3.2, applied to derivatives by the expressions of its sections 3.1
 and 3.2 (``phugoid.linear.aeroelastic``).
 
 The report's rigid-airframe derivatives are plotted (Figs. 3.1-3.28), not tabulated, so the
@@ -15,8 +15,9 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.linear.aeroelastic import (AeroelasticData, ElasticRatios, aeroelastic_data, correct_derivatives,
-                                 elastic_aircraft, rigid_aircraft, static_margin)
+from phugoid.linear.aeroelastic import (aeroelastic_data, correct_derivatives, elastic_aircraft, rigid_aircraft,
+                                        static_margin)
+from phugoid.surfaces import AeroelasticData, ElasticRatios
 from phugoid.errors import DataError, ModelError
 
 FT = 0.3048

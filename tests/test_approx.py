@@ -1,12 +1,12 @@
 """Tests of phugoid.linear.approx and phugoid.core.approx (mode approximations).
 
 Validation sources:
-* seed 000 (Stengel, MAE 331 2012), slide "Comparison of Bizjet Fourth- and
+* Stengel (2012) (Stengel, MAE 331 2012), slide "Comparison of Bizjet Fourth- and
   Second-Order Models and Eigenvalues": phugoid 2x2 block -9.25e-03 +/- 1.36e-01j
   (zeta 6.78E-02, omega_n 1.37E-01), short-period 2x2 block -1.28e+00 +/- 2.83e+00j
   (zeta 4.11E-01, omega_n 3.10E+00); tolerance: half a unit of the last printed digit.
-* seed 000, "Effect of Airspeed and L/D on Approximate Phugoid ..." (Lanchester table).
-* seed 003 (Boeing 747 report), Table 4.2 (approximate: short period 1.3328 rad/s,
+* Stengel (2012), "Effect of Airspeed and L/D on Approximate Phugoid ..." (Lanchester table).
+* Gehlot et al. (2019) (Boeing 747 report), Table 4.2 (approximate: short period 1.3328 rad/s,
   0.3530; phugoid 0.0452 rad/s, 0.7307) and Table 4.3 (% errors 0.96, 0.70, 35.73,
   24.08), cruise-high condition, with the report's convention theta1 = alpha1.
 """
@@ -43,14 +43,14 @@ def b747():
 
 @pytest.fixture(scope="module")
 def script_cond(b747):
-    """Cruise-high with the seed-003 script's theta1 = alpha1 (DOMAIN.md section 2)."""
+    """Cruise-high with the Boeing 747 study's script's theta1 = alpha1 (docs/validation.md, "Why the 747 phugoid differs from Table 4.1")."""
     c = b747.condition("cruise_high")
     return dataclasses.replace(c, gamma0=c.alpha0)
 
 
-# --------------------------------------------------------------------------- seed 000 bizjet
-def test_bizjet_blocks_seed000():
-    """Seed 000 bizjet: 2x2 phugoid and short-period blocks, printed digits."""
+# --------------------------------------------------------------------------- Stengel (2012) bizjet
+def test_bizjet_blocks_stengel():
+    """Stengel (2012) bizjet: 2x2 phugoid and short-period blocks, printed digits."""
     t = approximations(phugoid.load_aircraft("bizjet"), "cruise")
     ph = t["phugoid", "stengel"]
     lam = ph.result.eigenvalue
@@ -66,7 +66,7 @@ def test_bizjet_blocks_seed000():
 
 
 def test_bizjet_literal_equals_block():
-    """Seed 000's literal formulas are the characteristic polynomials of its blocks when L_q = 0 and
+    """Stengel (2012)'s literal formulas are the characteristic polynomials of its blocks when L_q = 0 and
     gamma_N = 0, as for the bizjet matrix (F[alpha, q] = 1, F[gamma, gamma] = 0): identity to round-off."""
     t = approximations(phugoid.load_aircraft("bizjet"), "cruise")
     for mode in ("short_period", "phugoid"):
@@ -76,8 +76,8 @@ def test_bizjet_literal_equals_block():
     assert t.get("short_period", "nelson") is None
 
 
-def test_lanchester_table_seed000():
-    """Seed 000 Lanchester table: V 50/100/200/400 m/s -> omega_n 0.28/0.14/0.07/0.035 rad/s,
+def test_lanchester_table_stengel():
+    """Stengel (2012) Lanchester table: V 50/100/200/400 m/s -> omega_n 0.28/0.14/0.07/0.035 rad/s,
     period 23/45/90/180 s (printed as ~0.45 V, 2 % tolerance); L/D 5/10/20/40 -> zeta 0.14/0.07/0.035/0.018."""
     g = 9.80665
     for V, wn_p, T_p, LD, z_p in ((50, "0.28", 23, 5, "0.14"), (100, "0.14", 45, 10, "0.07"),
@@ -88,9 +88,9 @@ def test_lanchester_table_seed000():
         assert close_printed(float(zeta), z_p)
 
 
-# --------------------------------------------------------------------------- seed 003 Table 4.2 / 4.3
-def test_table_4_2_seed003(b747, script_cond):
-    """Seed 003 Table 4.2 to printed digits with theta1 = alpha1: the phugoid comes from Napolitano's
+# --------------------------------------------------------------------------- Gehlot et al. (2019) Table 4.2 / 4.3
+def test_table_4_2_reproduced(b747, script_cond):
+    """Gehlot et al. (2019) Table 4.2 to printed digits with theta1 = alpha1: the phugoid comes from Napolitano's
     (u, theta) alpha = 0 form, the short period from Nelson's form (Z_alphadot = Z_q = 0, M_alphadot kept)."""
     t = approximations(b747, script_cond)
     ph, sp = t["phugoid", "napolitano"], t["short_period", "nelson"]
@@ -108,8 +108,8 @@ def test_table_4_2_needs_theta1_alpha1(b747):
     assert close_printed(t["short_period", "nelson"].wn, "1.3328")
 
 
-def test_table_4_3_seed003(b747, script_cond):
-    """Seed 003 Table 4.3 (|% error| of Table 4.2 against Table 4.1: 0.96, 0.70, 35.73, 24.08), within
+def test_table_4_3_reproduced(b747, script_cond):
+    """Gehlot et al. (2019) Table 4.3 (|% error| of Table 4.2 against Table 4.1: 0.96, 0.70, 35.73, 24.08), within
     0.05 percentage points; Table 4.1 is the script's characteristic equation (Cl typo, theta1 = alpha1)."""
     from phugoid.linear.transfer import cramer_transfer_functions
     den = cramer_transfer_functions(b747, script_cond, script_typos=True)["den"]
@@ -127,8 +127,8 @@ def test_table_4_3_seed003(b747, script_cond):
 
 
 def test_exact_747_matches_table_4_1_within_half_percent(b747, script_cond):
-    """A correct state-space model with theta1 = alpha1 against seed 003 Table 4.1 (1.3201/0.3555,
-    0.0333/0.9625): within 0.5 % (DOMAIN.md section 2)."""
+    """A correct state-space model with theta1 = alpha1 against Gehlot et al. (2019) Table 4.1 (1.3201/0.3555,
+    0.0333/0.9625): within 0.5 % (docs/validation.md, "Why the 747 phugoid differs from Table 4.1")."""
     t = approximations(b747, script_cond).exact
     for name, wn, z in (("short_period", 1.3201, 0.3555), ("phugoid", 0.0333, 0.9625)):
         assert t[name].wn == pytest.approx(wn, rel=5e-3)

@@ -211,7 +211,7 @@ def test_ardc_table(z):
     (20000.0, "0.0012673", "1036.94"),
 ])
 def test_ardc_xv5a_values(h_ft, rho_printed, a_printed):
-    """Validation: the ARDC 1959 values DOMAIN.md section 8 quotes for the
+    """Validation: the ARDC 1959 model atmosphere's values (as GE (1964) uses them) for the
     XV-5A check (sea level and 20,000 ft). Density to the printed digits.
     Speed of sound to 2e-5 relative: our ARDC gives 1116.444 and 1036.926
     ft/s, which round to 1116.44 and 1036.93. No constant set tried

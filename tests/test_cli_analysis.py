@@ -1,6 +1,6 @@
 """Command-line tests of `phugoid approx`, `tf`, `routh`, `sensitivity` and `study`.
 
-JSON shapes are those of issue 3.  Validation values: seed 003 Table 4.2
+JSON shapes are those of issue 3.  Validation values: Gehlot et al. (2019) Table 4.2
 (phugoid 0.0452 rad/s, 0.7307; short period 1.3328 rad/s, 0.3530, printed digits,
 theta1 = alpha1); the Routh verdict is checked against the eigenvalues (number of
 sign changes = number of roots with positive real part).
@@ -70,7 +70,7 @@ def test_tf_json_shape(capsys):
 def test_tf_table_and_cramer(capsys):
     rc, out, _ = run(capsys, "tf", "boeing747", "-c", "cruise_high", "-y", "theta", "-u", "elevator", "--cramer",
                      "--script-typos", "--theta1", "alpha")
-    assert rc == 0 and "Cramer" in out and "DC gain" in out and "seed 003 quartic" in out
+    assert rc == 0 and "Cramer" in out and "DC gain" in out and "Gehlot et al. (2019) quartic" in out
 
 
 def test_routh_json_shape(capsys):

@@ -6,7 +6,7 @@ import pytest
 
 
 def test_simulate_nonlinear_small_doublet_tracks_linear(tmp_path, run_cli):
-    """Cross-check (seed 004's point): a small elevator doublet gives nearly the same alpha
+    """Cross-check (Stengel (2014b)'s point): a small elevator doublet gives nearly the same alpha
     history from the nonlinear equations as from the linear model (5 % of peak)."""
     lin, nl = tmp_path / "lin.csv", tmp_path / "nl.csv"
     common = ("simulate", "boeing747", "-c", "cruise_high", "--input", "doublet", "--amplitude-deg", "0.5",

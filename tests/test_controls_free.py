@@ -1,4 +1,4 @@
-"""Controls-free models (issue 6) against GE report R64FPD151, XV-5A (seed 002).
+"""Controls-free models (issue 6) against GE report R64FPD151, XV-5A (GE (1964)).
 
 Inputs: the built-in ``xv5a`` (Tables 3.3, 3.4, 3.6 derivatives and inertias as for
 Tables 3.8/3.11, plus the ``[controls]`` data: Table 3.5 hinge-moment derivatives,
@@ -20,8 +20,9 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.linear.controls_free import (Controls, controls_data, controls_free_model, free_lateral_model,
-                                   free_longitudinal_model)
+from phugoid.linear.controls_free import (controls_data, controls_free_model, free_lateral_model,
+                                          free_longitudinal_model)
+from phugoid.surfaces import Controls
 from phugoid.core import controls_free as CF
 from phugoid.errors import DataError, ModelError
 
@@ -412,7 +413,7 @@ def test_format_doc_lists_every_controls_key():
     the rest of the file)."""
     import pathlib
 
-    from phugoid.linear.aeroelastic import RATIO_NAMES
+    from phugoid.surfaces import RATIO_NAMES
     from phugoid.io import controls as C
 
     text = (pathlib.Path(__file__).resolve().parents[1] / "docs" / "aircraft-format.md").read_text()

@@ -23,3 +23,23 @@ def test_example_in_format_doc_loads(tmp_path):
     p.write_text(block)
     t = phugoid.find_modes(phugoid.longitudinal_model(phugoid.load_aircraft(p), "cruise"))
     assert t.get("short_period") is not None and t.get("phugoid") is not None
+
+
+def _python_blocks():
+    for path in sorted([ROOT / "README.md", *(ROOT / "docs").glob("*.md")]):
+        parts = path.read_text(encoding="utf-8").split("```python\n")[1:]
+        for k, part in enumerate(parts):
+            yield f"{path.name}#{k + 1}", part.split("```", 1)[0]
+
+
+import pytest  # noqa: E402
+
+
+@pytest.mark.parametrize("name, code", list(_python_blocks()), ids=[n for n, _ in _python_blocks()])
+def test_python_examples_in_the_docs_run(name, code, tmp_path, monkeypatch):
+    """Every ```python block of the README and docs/ runs as written (in a scratch folder)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code, name, "exec"), {"__name__": "__docs__"})

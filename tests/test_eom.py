@@ -6,7 +6,7 @@ torque-free motion (Euler's equations, e.g. Goldstein, *Classical
 Mechanics*, 3rd ed., section 5.6), orthonormality of the direction-cosine
 matrix, the transformation between body and hybrid states (Stengel, seed
 000: V = sqrt(u^2 + w^2), alpha = atan(w/u), gamma = theta - alpha), and the
-reduction of the 12-state equations to the longitudinal set (seed 004).
+reduction of the 12-state equations to the longitudinal set (Stengel (2014b)).
 """
 from __future__ import annotations
 
@@ -68,7 +68,7 @@ def test_rotational_accelerations_solve_the_inertia_tensor():
 
 
 def test_direction_cosines_orthonormal_and_match_earth_velocity():
-    """H is a rotation (H^T H = I, det 1) and earth_velocity = H @ (u, v, w) (seed 004)."""
+    """H is a rotation (H^T H = I, det 1) and earth_velocity = H @ (u, v, w) (Stengel (2014b))."""
     phi, th, psi = 0.3, -0.2, 2.1
     H = eom.body_to_earth(phi, th, psi)
     np.testing.assert_allclose(H.T @ H, np.eye(3), atol=1e-14)
@@ -78,7 +78,7 @@ def test_direction_cosines_orthonormal_and_match_earth_velocity():
 
 
 def test_euler_rates_invert_body_rates():
-    """Body rates from Euler rates (p = phi_dot - psi_dot sin theta ...) round-trip (seed 004 kinematics)."""
+    """Body rates from Euler rates (p = phi_dot - psi_dot sin theta ...) round-trip (Stengel (2014b) kinematics)."""
     phi, th = 0.4, 0.25
     phid, thd, psid = 0.03, -0.02, 0.05
     p = phid - psid * math.sin(th)
@@ -88,7 +88,7 @@ def test_euler_rates_invert_body_rates():
 
 
 def test_body_equations_static_balance():
-    """Forces balancing gravity and no rates give zero accelerations (seed 000 6th-order equations)."""
+    """Forces balancing gravity and no rates give zero accelerations (Stengel (2012) 6th-order equations)."""
     m, g, th = 1000.0, 9.81, 0.1
     out = eom.body_longitudinal(100.0, 5.0, 0.0, th, m * g * math.sin(th), -m * g * math.cos(th), 0.0,
                                 mass=m, Iy=1e4, g=g)
@@ -140,7 +140,7 @@ def test_scalar_and_batched_paths_agree(b747):
 
 def test_body_hybrid_and_full_forms_are_the_same_physics(xv5a):
     """At an arbitrary non-equilibrium state the three forms' derivatives map onto each other
-    (V_dot = (u u_dot + w w_dot)/V, alpha_dot = (u w_dot - w u_dot)/V^2, gamma = theta - alpha; seed 000)."""
+    (V_dot = (u u_dot + w w_dot)/V, alpha_dot = (u w_dot - w u_dot)/V^2, gamma = theta - alpha; Stengel (2012))."""
     u, w, q, th = 200.0, 9.0, 0.04, 0.12
     ctl = np.array([0.02, 1.1])                      # elevator, throttle
     xb = np.array([u, w, q, th])
@@ -151,7 +151,7 @@ def test_body_hybrid_and_full_forms_are_the_same_physics(xv5a):
     assert ad == pytest.approx((u * wbd - w * ub) / V ** 2, rel=1e-10)
     assert gd == pytest.approx(thd - ad, rel=1e-10, abs=1e-14)
     assert qd_h == pytest.approx(qd, rel=1e-10)
-    # the 12-state model with the lateral states zero reduces to the longitudinal one (seed 004)
+    # the 12-state model with the lateral states zero reduces to the longitudinal one (Stengel (2014b))
     xf = np.array([u, 0.0, w, 0.0, 0.0, -xv5a.h_ref, 0.0, q, 0.0, 0.0, th, 0.0])
     uf = np.array([0.02, 1.1, 0.0, 0.0])              # elevator, throttle, aileron, rudder
     full = xv5a.f_full(xf, uf)
@@ -177,3 +177,67 @@ def test_atmosphere_reproduces_file_dynamic_pressure(b747):
     assert a == pytest.approx(cond.a, rel=1e-12)
     rho_hi, _ = b747.air(cond.altitude + 1000.0)
     assert rho_hi < rho                                 # density falls with altitude (US76)
+
+
+# --- issue 10: the alpha_dot terms see the air-relative angle of attack -----------------------
+
+def _rotate_into_body(phi, th, psi, vec):
+    """Body components of an earth-axis vector (H^T vec)."""
+    return eom.body_to_earth(phi, th, psi).T @ np.asarray(vec, dtype=float)
+
+
+@pytest.mark.parametrize("name, cond", [("boeing747", "approach"), ("xv5a", "m06_sl")])
+def test_steady_wind_changes_no_air_relative_derivative(name, cond):
+    """Galilean invariance: in a steady uniform wind the air-relative velocity obeys the still-air
+    equations (the wind's body components turn with the body, d/dt W_b = -omega x W_b), so for the
+    same air-relative state a -20 m/s horizontal wind changes none of the air-relative derivatives
+    (body, hybrid and 12-state forms; 1e-12 relative).  Regression of issue 10: alpha_dot was taken
+    from the earth-relative velocity, and this wind changed the 747's q_dot by 4.2 %."""
+    model = phugoid.nonlinear_model(phugoid.load_aircraft(name), cond)
+    assert model.aero.alphadot_derivatives[2] != 0.0          # the test needs C_m_alphadot
+    V0 = model.V_ref
+    wx = -20.0                                                # headwind, earth x forward
+
+    def check(air, still):
+        air, still = np.asarray(air, dtype=float), np.asarray(still, dtype=float)
+        np.testing.assert_allclose(air, still, rtol=1e-12, atol=1e-12 * np.max(np.abs(still)))
+
+    # body axes (u, w, q, theta): earth-relative u = u_a + W_bx, w = w_a + W_bz
+    ua, wa, q, th = V0 * 0.995, V0 * 0.06, 0.03, 0.09
+    u_in = np.array([0.01] + [0.0] * (len(model.inputs_for("body")) - 2) + [1.05])
+    Wbx, Wbz = wx * math.cos(th), wx * math.sin(th)
+    still = model.f_body(np.array([ua, wa, q, th]), u_in)
+    ud, wd, qd, thd = model.f_body(np.array([ua + Wbx, wa + Wbz, q, th]), u_in, np.array([wx, 0.0]))
+    check([ud + q * Wbz, wd - q * Wbx, qd, thd], still)
+    # the same with range and height (body6): the dynamic rows
+    z = -model.h_ref
+    still6 = model.f_body(np.array([ua, wa, q, th, 0.0, z]), u_in)
+    out6 = model.f_body(np.array([ua + Wbx, wa + Wbz, q, th, 0.0, z]), u_in, np.array([wx, 0.0]))
+    check([out6[0] + q * Wbz, out6[1] - q * Wbx, out6[2], out6[3]], still6[:4])
+
+    # hybrid (V, gamma, q, alpha): earth-relative velocity = air-relative velocity + wind
+    Va, ga, aa = V0 * 0.99, 0.04, 0.07
+    vx, vh = Va * math.cos(ga) + wx, Va * math.sin(ga)
+    V, gam = math.hypot(vx, vh), math.atan2(vh, vx)
+    alpha = aa + ga - gam
+    eps = ga - gam
+    still = model.f_hybrid(np.array([Va, ga, q, aa]), u_in)
+    Vd, gd, qd, ad = model.f_hybrid(np.array([V, gam, q, alpha]), u_in, np.array([wx, 0.0]))
+    Va_dot = Vd * math.cos(eps) + V * gd * math.sin(eps)
+    ga_dot = (V * gd * math.cos(eps) - Vd * math.sin(eps)) / Va
+    check([Va_dot, ga_dot, qd, q - ga_dot], still)
+    assert ad == pytest.approx(q - gd, rel=1e-14)
+
+    # 12 states: earth-relative body velocity = air-relative + H^T W; rates of W_b = -omega x W_b
+    vel_a = np.array([V0 * 0.99, 4.0, V0 * 0.05])
+    p, q, r, phi, th, psi = 0.02, 0.03, -0.015, 0.2, 0.08, 0.7
+    Wb = _rotate_into_body(phi, th, psi, [wx, 0.0, 0.0])
+    omega = np.array([p, q, r])
+    u_full = np.zeros(len(model.inputs))
+    u_full[model.inputs.index("throttle")] = 1.05
+    u_full[model.inputs.index("elevator")] = 0.01
+    rest = [0.0, 0.0, -model.h_ref, p, q, r, phi, th, psi]
+    still = model.f_full(np.array([*vel_a, *rest]), u_full)
+    out = model.f_full(np.array([*(vel_a + Wb), *rest]), u_full, np.array([wx, 0.0, 0.0]))
+    vel_a_dot = out[:3] + np.cross(omega, Wb)
+    check(np.concatenate([vel_a_dot, out[6:]]), np.concatenate([still[:3], still[6:]]))

@@ -1,6 +1,6 @@
 """The three input forms, the unit systems and the model forms describe one aircraft.
 
-Cross-checks (not published numbers): the Boeing 747 cruise-high data of seed 003,
+Cross-checks (not published numbers): the Boeing 747 cruise-high data of Gehlot et al. (2019),
 written (a) nondimensionally, (b) as dimensional derivatives (absolute and per unit
 mass; stability and body axes) and (c) as a state matrix, in SI and imperial units,
 must give the same eigenvalues to 1e-9 relative.

@@ -1,7 +1,7 @@
-"""Input library: standard shapes, the seed 003 manoeuvres, CSV user inputs."""
+"""Input library: standard shapes, the Gehlot et al. (2019) manoeuvres, CSV user inputs."""
 from __future__ import annotations
 
-import re
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -11,57 +11,48 @@ from phugoid.core import inputs as I
 from phugoid.errors import DataError
 from phugoid.io.inputs_csv import read_input_csv
 
-SEED003 = sorted(Path("/work/shared/seeds").glob("003_*.txt"))
+#: The study's five manoeuvres as the numbers of its script's loops, with their pages (tests/data).
+STUDY = tomllib.loads((Path(__file__).parent / "data" / "b747_study_maneuvers.toml").read_text(encoding="utf-8"))
 
 
 # ---------------------------------------------------------------------------
-# seed 003 Appendix A manoeuvres
+# Gehlot et al. (2019) Appendix A manoeuvres
 # ---------------------------------------------------------------------------
 
-def _script_vectors(text: str) -> dict[int, np.ndarray]:
-    """Run the seed's own MATLAB loops (``for i = a:b  de(i,1) = v/57.3; end``)
-    block by block, with MATLAB's 1-based inclusive indexing, in float64."""
-    out = {}
-    starts = [(int(m.group(1)), m.end()) for m in re.finditer(r"if Library == (\d)", text)]
-    stop = text.index("tn = t.'")
-    for k, (num, pos) in enumerate(starts):
-        end = starts[k + 1][1] if k + 1 < len(starts) else stop
-        block = text[pos:end]
-        de = np.zeros(12001)
-        # (a page footer such as "35 | P a g e" may sit inside a loop)
-        loops = re.findall(r"for i = (\d+):(\d+)\s*(?:\d+ \| P a g e\s*)?de\(i,1\)\s*=\s*(-?[\d.]+)/57\.3;",
-                           block)
-        assert loops and len(loops) == block.count("for i ="), f"loops of block {num} not all parsed"
-        for a, b, v in loops:
-            de[int(a) - 1:int(b)] = float(v) / 57.3
-        out[num] = de
+def _script_vectors() -> dict[int, np.ndarray]:
+    """Run the script's loops (``for i = a:b  de(i,1) = v/57.3; end``, transcribed in
+    tests/data/b747_study_maneuvers.toml) with MATLAB's 1-based inclusive indexing, in order."""
+    g, out = STUDY["grid"], {}
+    for m in STUDY["maneuver"]:
+        de = np.zeros(g["samples"])
+        for first, last, value_deg in m["loops"]:
+            de[first - 1:last] = value_deg / g["deg_per_rad"]
+        out[m["number"]] = de
     return out
 
 
-@pytest.mark.skipif(not SEED003, reason="seed 003 text not available")
-def test_seed003_vectors_equal_the_script_exactly():
-    """Validation: seed 003, Appendix A ("Small Library of pilot maneuvers"),
-    its MATLAB loops parsed from the seed text and executed here; tolerance 0
-    (bit-for-bit equality of every one of the 12001 samples)."""
-    text = SEED003[0].read_text(encoding="utf-8")
-    ref = _script_vectors(text)
+def test_b747_study_vectors_equal_the_script_exactly():
+    """Validation: Gehlot et al. (2019), Appendix A ("Small Library of pilot maneuvers",
+    pp. 33-36), its MATLAB loops executed here; tolerance 0 (bit-for-bit equality of every
+    one of the 12001 samples)."""
+    ref = _script_vectors()
     assert sorted(ref) == [1, 2, 3, 4, 5]
-    for num in range(1, 6):
-        t, de = I.seed003_maneuver(f"seed003-{num}")
-        assert de.shape == (12001,)
-        assert np.array_equal(de, ref[num]), f"seed003-{num} differs from the script"
+    for m in STUDY["maneuver"]:
+        t, de = I.b747_study_maneuver(m["name"])
+        assert de.shape == (STUDY["grid"]["samples"],) and np.count_nonzero(de) == m["nonzero_samples"]
+        assert np.array_equal(de, ref[m["number"]]), f"{m['name']} differs from the script"
 
 
-def test_seed003_time_vector():
-    """Validation: seed 003 script ``t = [0:0.025:300]`` (12001 time steps), tol 1e-12 s."""
-    t = I.seed003_time()
+def test_b747_study_time_vector():
+    """Validation: Gehlot et al. (2019) script ``t = [0:0.025:300]`` (12001 time steps), tol 1e-12 s."""
+    t = I.b747_study_time()
     assert t.size == 12001
     assert t[0] == 0.0 and t[-1] == 300.0
     np.testing.assert_allclose(np.diff(t), 0.025, rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("num, nonzero, checks", [
-    # seed 003 Appendix A, read by hand: (MATLAB index, degrees)
+    # Gehlot et al. (2019) Appendix A, read by hand: (MATLAB index, degrees)
     (1, 10, [(200, 0), (201, -4), (205, -4), (206, 0), (1201, 4), (1205, 4), (1206, 0)]),
     # 216:400 then 400:415: sample 400 ends at +4 deg (the later loop wins)
     (2, 61, [(201, -4), (215, -4), (216, 0), (399, 0), (400, 4), (415, 4), (416, 0), (801, -2),
@@ -73,24 +64,26 @@ def test_seed003_time_vector():
     (5, 2300, [(200, 0), (201, -2), (500, -2), (501, 2), (800, 2), (801, -2), (1101, 2), (1401, -2),
                (1701, 2), (2000, 2), (2001, -2), (2500, -2), (2501, 0), (12001, 0)]),
 ])
-def test_seed003_samples_by_hand(num, nonzero, checks):
-    """Validation: seed 003 Appendix A loop ranges read by hand (MATLAB 1-based),
+def test_b747_study_samples_by_hand(num, nonzero, checks):
+    """Validation: Gehlot et al. (2019) Appendix A loop ranges read by hand (MATLAB 1-based),
     amplitudes value/57.3 as in the script; exact equality."""
-    _, de = I.seed003_maneuver(num)
+    _, de = I.b747_study_maneuver(num)
     assert np.count_nonzero(de) == nonzero
     for k, deg in checks:
         assert de[k - 1] == deg / 57.3, (num, k)
 
 
-def test_seed003_names_and_errors():
-    assert list(I.SEED003_MANEUVERS) == [f"seed003-{k}" for k in range(1, 6)]
-    t1, d1 = I.seed003_maneuver("SEED003-2")
-    _, d2 = I.seed003_maneuver(2)
+def test_b747_study_names_aliases_and_errors():
+    assert list(I.B747_STUDY_MANEUVERS) == [f"b747-study-{k}" for k in range(1, 6)]
+    t1, d1 = I.b747_study_maneuver("B747-STUDY-2")
+    _, d0 = I.b747_study_maneuver("SEED003-2")      # the 0.1 name, a hidden alias
+    assert np.array_equal(d0, d1) and I.maneuver_name("seed003-2") == "b747-study-2"
+    _, d2 = I.b747_study_maneuver(2)
     assert np.array_equal(d1, d2)
-    with pytest.raises(DataError, match="seed003-1"):
-        I.seed003_maneuver("seed003-6")
+    with pytest.raises(DataError, match="b747-study-1"):
+        I.b747_study_maneuver("b747-study-6")
     with pytest.raises(DataError):
-        I.seed003_maneuver(0)
+        I.b747_study_maneuver(0)
 
 
 # ---------------------------------------------------------------------------

@@ -3,12 +3,12 @@
 Acceptance (issue 5): linearising the nonlinear model built from an aircraft
 file gives the same modes, within 0.5 %, as ``phugoid.longitudinal_model``
 (and ``lateral_model``) built directly from the same derivatives:
-Boeing 747, all three conditions (seed 003 Tables 3.2-3.4 as in the
-built-in file) and the XV-5A, all four conditions (seed 002 Tables 3.3,
+Boeing 747, all three conditions (Gehlot et al. (2019) Tables 3.2-3.4 as in the
+built-in file) and the XV-5A, all four conditions (GE (1964) Tables 3.3,
 3.4, 3.6 as in the built-in file).  The 747 file's trim coefficients are not
 exactly an equilibrium (its C_L1 differs from W/(qbar S) by up to 0.8 %), so
 its trimmed model sits slightly off the file's point; the XV-5A's are, and
-agree to rounding.  Analytic (Stengel seed 000 term-by-term formulas) and
+agree to rounding.  Analytic (Stengel Stengel (2012) term-by-term formulas) and
 numerical (central differences, seeds 001/004) Jacobians must agree.
 """
 from __future__ import annotations
@@ -19,11 +19,12 @@ import numpy as np
 import pytest
 
 import phugoid
-from phugoid.nonlinear.aero import Table1D, Table2D
+from phugoid.nonlinear.tables import Table1D, Table2D
 from phugoid.errors import ModelError
 from phugoid.nonlinear.linearize import Jacobians, central_difference, linearize, linearize_batch, step_sizes
 from phugoid.nonlinear.model import nonlinear_model
-from phugoid.nonlinear.trim import reference_point, trim
+from phugoid.nonlinear.trim import trim
+from phugoid.nonlinear.trim_point import reference_point
 
 DEG = math.pi / 180
 AC747 = phugoid.load_aircraft("boeing747")
@@ -41,7 +42,7 @@ def _mode_errors(table_a, table_b, names):
 @pytest.mark.parametrize("cond", ["approach", "cruise_low", "cruise_high"])
 @pytest.mark.parametrize("form", ["hybrid", "body", "full"])
 def test_747_modes_match_direct_linear_model(cond, form):
-    """Seed 003 747 data, acceptance: at the file's condition (where its derivatives are given) the
+    """Gehlot et al. (2019) 747 data, acceptance: at the file's condition (where its derivatives are given) the
     nonlinear model's Jacobian gives short-period and phugoid omega_n and zeta within 0.5 % of
     longitudinal_model from the same derivatives (observed <= 0.11 %)."""
     pt = reference_point(nonlinear_model(AC747, cond))
@@ -54,7 +55,7 @@ def test_747_modes_match_direct_linear_model(cond, form):
 
 @pytest.mark.parametrize("cond", ["approach", "cruise_low", "cruise_high"])
 def test_747_trimmed_modes_close_to_direct_linear_model(cond):
-    """Seed 003 747 data at the trim of the nonlinear model: eigenvalues within 0.5 % (observed <= 0.29 %),
+    """Gehlot et al. (2019) 747 data at the trim of the nonlinear model: eigenvalues within 0.5 % (observed <= 0.29 %),
     short period within 0.5 %, phugoid omega_n within 0.5 % and zeta within 2 % (observed 1.6 % at
     approach).  The file's C_L1 = 1.76 is 0.45 % short of W/(qbar S) = 1.768, so the true equilibrium
     sits 0.08 deg higher in alpha with 0.6 % more thrust, and the lightly damped phugoid (zeta 0.036)
@@ -72,7 +73,7 @@ def test_747_trimmed_modes_close_to_direct_linear_model(cond):
 
 @pytest.mark.parametrize("cond", ["m06_sl", "m08_sl", "m06_20k", "m08_20k"])
 def test_xv5a_longitudinal_and_lateral_modes_match(cond):
-    """Seed 002 XV-5A data: eigenvalues within 0.5 % (observed ~1e-11) of longitudinal_model and
+    """GE (1964) XV-5A data: eigenvalues within 0.5 % (observed ~1e-11) of longitudinal_model and
     lateral_model; the lateral block comes from the 12-state model with I_xz."""
     pt = trim(nonlinear_model(XV5A, cond))
     J = linearize(pt, form="full")
@@ -104,8 +105,11 @@ def test_747_lateral_modes_match_at_file_condition(cond):
 
 def _points():
     yield "747 cruise_high", trim(nonlinear_model(AC747, "cruise_high"))
-    yield "747 approach climb 3 deg", trim(nonlinear_model(AC747, "approach"), gamma=3 * DEG)
-    yield "747 cruise_low 230 m/s 5 km", trim(nonlinear_model(AC747, "cruise_low"), V=230.0, h=5000.0)
+    # (linearisation points, not throttle limits: max_throttle=inf where the trim needs more than the file's thrust)
+    yield "747 approach climb 3 deg", trim(nonlinear_model(AC747, "approach"), gamma=3 * DEG,
+                                           max_throttle=math.inf)
+    yield "747 cruise_low 230 m/s 5 km", trim(nonlinear_model(AC747, "cruise_low"), V=230.0, h=5000.0,
+                                              max_throttle=math.inf)
     yield "xv5a m08_20k", trim(nonlinear_model(XV5A, "m08_20k"))
     al = np.linspace(-6, 14, 21) * DEG
     tables = {"CL": Table1D(al, 0.52 + 5.5 * (al - 0.0419) - 2.0 * (al - 0.0419) ** 2),
@@ -120,7 +124,7 @@ def _points():
 
 @pytest.mark.parametrize("label,pt", list(_points()))
 def test_analytic_and_numerical_jacobians_agree(label, pt):
-    """Stengel's formulas (seed 000) vs central differences: F, G, L agree to 1e-6 of each matrix's scale."""
+    """Stengel's formulas (Stengel (2012)) vs central differences: F, G, L agree to 1e-6 of each matrix's scale."""
     Ja = linearize(pt, form="hybrid", method="analytical")
     Jn = linearize(pt, form="hybrid", method="numerical")
     for A, B in ((Ja.F, Jn.F), (Ja.G, Jn.G), (Ja.L, Jn.L)):
@@ -131,14 +135,14 @@ def test_analytic_and_numerical_jacobians_agree(label, pt):
 
 
 def test_hybrid_structure_of_stengel_matrix():
-    """Seed 000: with no alpha_dot derivatives, row 4 = (0, 0, 1, 0) - row 2 and df1/dgamma = -g cos(gamma)."""
+    """Stengel (2012): with no alpha_dot derivatives, row 4 = (0, 0, 1, 0) - row 2 and df1/dgamma = -g cos(gamma)."""
     m = nonlinear_model(XV5A, "m06_sl")
     ae = m.aero
     derivs = {k: dict(v) for k, v in ae.derivs.items()}
     derivs["CL"]["alphadot"] = derivs["Cm"]["alphadot"] = 0.0
     from dataclasses import replace
     m0 = replace(m, aero=replace(ae, derivs=derivs))
-    F = linearize(trim(m0, gamma=2 * DEG), method="analytical").F
+    F = linearize(trim(m0, gamma=2 * DEG, max_throttle=math.inf), method="analytical").F
     np.testing.assert_allclose(F[3], np.array([0, 0, 1, 0]) - F[1], atol=1e-15)
     assert F[0, 1] == pytest.approx(-m.g * math.cos(2 * DEG))
     assert F[1, 1] == pytest.approx(m.g * math.sin(2 * DEG) / m.V_ref, rel=1e-6)
@@ -148,7 +152,7 @@ def test_body_form_wind_columns_are_minus_velocity_columns():
     """Body axes: the aerodynamic forces see the air-relative velocity, so a wind along the trim
     velocity, body components (cos a, sin a), gives L = -(F[:, u] cos a + F[:, w] sin a) in the u_dot,
     w_dot, q_dot rows at a level trim, and a normal wind (-sin a, cos a) likewise
-    (seed 000: df/dV_wind = -df/dV); to 1e-6."""
+    (Stengel (2012): df/dV_wind = -df/dV); to 1e-6."""
     pt = trim(nonlinear_model(AC747, "cruise_low"))
     J = linearize(pt, form="body")
     ca, sa = math.cos(pt.alpha), math.sin(pt.alpha)
@@ -176,7 +180,7 @@ def test_central_difference_step_rule_on_known_function():
 
 def test_batch_linearisation_matches_single():
     m = nonlinear_model(AC747, "cruise_high")
-    pts = [trim(m, V=v, h=h) for v, h in ((250.0, 11500.0), (270.0, 12192.0))]
+    pts = [trim(m, V=v, h=h, max_throttle=math.inf) for v, h in ((250.0, 11500.0), (270.0, 12192.0))]
     X = np.array([p.state("hybrid") for p in pts])
     U = np.array([p.input_vector("hybrid") for p in pts])
     F, G = linearize_batch(m, X, U, h=np.array([p.h for p in pts]))

@@ -12,7 +12,7 @@ from phugoid.linear.model import LinearModel
 
 def test_metrics_follow_the_xv5a_definitions():
     # XV-5A Table 3.7 row M 0.40 SL, short period -2.511 +/- j2.407: wn 3.478, zeta 0.722,
-    # T1/2 0.276 s, P 2.61 s (definitions of DOMAIN.md section 4; printed digits).
+    # T1/2 0.276 s, P 2.61 s (GE (1964) definitions of Tables 3.7-3.13, docs/equations.md "Mode metrics"; printed digits).
     # (The M 0.177 row prints P = 5.75 s for omega_d = 1.111, where 2 pi/1.111 = 5.655: a misprint.)
     A = np.array([[-2.511, 2.407], [-2.407, -2.511]])
     m = LinearModel(A, np.zeros((2, 0)), ("alpha", "q"), ("rad", "rad/s"), axes="longitudinal")
@@ -91,7 +91,8 @@ def test_cli_json_shape(run_cli):
     assert sp["name"] == "short_period"
     for k in ("eigenvalues", "wn", "zeta", "period_s", "t_half_s", "t_double_s", "cycles_to_half"):
         assert k in sp
-    # issue 2 example values (DOMAIN.md section 2): 1.322, 0.355, P 5.08, T1/2 1.48, C1/2 0.29
+    # regression (our stability-axis model; Gehlot et al. (2019) Table 4.1 prints 1.3201, 0.3555, see
+    # docs/validation.md): 1.322, 0.355, P 5.08, T1/2 1.48, C1/2 0.29
     assert round(sp["wn"], 3) == 1.322 and round(sp["zeta"], 3) == 0.355
     assert round(sp["period_s"], 2) == 5.08 and round(sp["t_half_s"], 2) == 1.48
     assert round(sp["cycles_to_half"], 2) == 0.29 and sp["t_double_s"] is None

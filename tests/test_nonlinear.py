@@ -1,12 +1,12 @@
-"""Nonlinear simulation (phugoid.nonlinear.model.simulate_nonlinear).
+"""Nonlinear simulation (phugoid.nonlinear.simulate.simulate_nonlinear).
 
-Validation: Stengel (seed 004, "Linear and nonlinear responses are
-indistinguishable with small initial condition"; seed 000 bizjet 4th-order
+Validation: Stengel (Stengel (2014b), "Linear and nonlinear responses are
+indistinguishable with small initial condition"; Stengel (2012) bizjet 4th-order
 responses): for a small input the nonlinear response from trim and the
 linear response of the same aircraft agree, and the difference grows with
 the input.  Here the linear reference is ``simulate_linear`` of the linear
-model built directly from the file's derivatives (Boeing 747, seed 003;
-XV-5A, seed 002), tolerances stated per test.  The integrators are checked
+model built directly from the file's derivatives (Boeing 747, Gehlot et al. (2019);
+XV-5A, GE (1964)), tolerances stated per test.  The integrators are checked
 against each other and an undisturbed trim must stay put.
 """
 from __future__ import annotations
@@ -22,7 +22,8 @@ from phugoid.errors import DataError, ModelError
 from phugoid.nonlinear.linearize import linearize
 from phugoid.nonlinear.model import METHODS, nonlinear_model
 from phugoid.nonlinear.simulate import simulate_nonlinear
-from phugoid.linear.response import TimeHistory, simulate_linear
+from phugoid.linear.response import simulate_linear
+from phugoid.linear.timehistory import TimeHistory
 from phugoid.nonlinear.trim import trim
 
 DEG = math.pi / 180
@@ -42,7 +43,7 @@ def pt747():
 def test_small_doublet_matches_linear_model_747(pt747):
     """747 cruise-high, 0.5 deg doublet, 60 s: nonlinear (4-state, constant density, as the linear
     model assumes) vs simulate_linear of longitudinal_model: q, alpha within 0.2 % of their peaks, V
-    within 0.5 % (seed 004's small-perturbation agreement)."""
+    within 0.5 % (Stengel (2014b)'s small-perturbation agreement)."""
     t = np.arange(0.0, 60.0 + 1e-9, 0.05)
     de = doublet(t, amplitude=0.5 * DEG, start=1.0, width=1.0)
     lin = simulate_linear(phugoid.longitudinal_model(AC747, "cruise_high", form="hybrid"), t, {"elevator": de})
@@ -196,7 +197,7 @@ def test_history_contents(pt747):
 def test_steady_turn_stays_on_its_circle():
     """An undisturbed coordinated turn (12 states) stays on the trim trajectory: heading grows at the
     turn rate and the position follows the circle; perturbations < 1e-4 m and 1e-8 rad in 30 s."""
-    pt = trim(nonlinear_model(XV5A, "m06_sl"), turn_rate=5 * DEG)
+    pt = trim(nonlinear_model(XV5A, "m06_sl"), turn_rate=5 * DEG, max_throttle=math.inf)
     t = np.arange(0.0, 30.0 + 1e-9, 0.1)
     h = simulate_nonlinear(None, pt, t, form="full", rtol=1e-11)
     for k in ("x", "y", "z"):
@@ -222,3 +223,12 @@ def test_nz_small_doublet_matches_linear():
     nl = simulate_nonlinear(ac, "cruise_high", t, {"elevator": de}, form="body")
     a, b = lin["n_z"], nl["n_z"]
     assert np.max(np.abs(a - b)) < 0.05 * np.max(np.abs(a))
+
+
+def test_a_simulation_that_leaves_the_finite_numbers_is_refused():
+    """Issue 10: ``--x0 u=1e308`` overflowed the equations and crashed (ValueError converting a NaN altitude)
+    or wrote NaN; now a one-line ModelError naming the file and condition."""
+    t = np.arange(0.0, 2.0 + 1e-9, 0.05)
+    with pytest.raises(phugoid.ModelError) as exc:
+        phugoid.simulate_nonlinear(XV5A, "m06_sl", t, x0={"u": 1e308})
+    assert "xv5a.toml" in str(exc.value) and "m06_sl" in str(exc.value) and "\n" not in str(exc.value)

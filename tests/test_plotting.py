@@ -23,7 +23,7 @@ from phugoid.linear.response import simulate_linear  # noqa: E402
 
 BASELINE = Path(__file__).parent / "baseline"
 
-# Stengel business jet, hybrid states (DOMAIN.md sec. 7 / seed 000)
+# Stengel business jet, hybrid states (Stengel (2012), bizjet slide)
 F = np.array([[-0.0185, -9.8067, 0, 0], [0.0019, 0, 0, 1.2709],
               [0, 0, -1.2794, -7.9856], [-0.0019, 0, 1, -1.2709]])
 G = np.array([[0, 4.6645], [0, 0], [-9.069, 0], [0, 0]])
@@ -38,7 +38,7 @@ def b747():
 
 @pytest.fixture(scope="module")
 def th747(b747):
-    t, de = I.seed003_maneuver("seed003-1")
+    t, de = I.b747_study_maneuver("b747-study-1")
     return simulate_linear(b747, t, {"elevator": de})
 
 
@@ -46,7 +46,7 @@ def _visible_axes(fig):
     return [ax for ax in fig.axes if ax.get_visible()]
 
 
-def test_time_history_grid_like_seed003(th747):
+def test_time_history_grid_like_the_747_study(th747):
     fig = time_history_plot(th747)
     axes = _visible_axes(fig)
     assert len(axes) == 4
@@ -77,7 +77,7 @@ def test_time_history_substitutes_V_for_u_and_checks_names():
 
 
 def test_overlay_exact_vs_approximation():
-    """Stengel seed 000: 4th-order vs 2nd-order short-period model, 0-6 s."""
+    """Stengel Stengel (2012): 4th-order vs 2nd-order short-period model, 0-6 s."""
     t = np.arange(0, 6.001, 0.01)
     x0 = {"q": 0.1}
     full = simulate_linear(BIZJET, t, x0=x0, name="4th order")
@@ -175,12 +175,12 @@ def test_cli_plot_poles_and_shapes(tmp_path, capsys):
     assert main(["plot", "shapes", "xv5a", "-c", "m06_sl", "--out", str(shapes)]) == 2
     assert "one axis at a time" in capsys.readouterr().err
     assert main(["plot", "poles", "boeing747", "-c", "cruise_high", "--out", str(tmp_path / "p.xyz")]) == 2
-    assert "cannot save figure" in capsys.readouterr().err
+    assert "unknown file type '.xyz'" in capsys.readouterr().err    # refused before any work
 
 
 def test_cli_simulate_plot(tmp_path):
     from phugoid.cli.main import main
 
     png = tmp_path / "response.png"
-    assert main(["simulate", "boeing747", "-c", "cruise_high", "--maneuver", "seed003-4", "--plot", str(png)]) == 0
+    assert main(["simulate", "boeing747", "-c", "cruise_high", "--maneuver", "b747-study-4", "--plot", str(png)]) == 0
     assert png.stat().st_size > 1000

@@ -1,11 +1,11 @@
-"""Tests of phugoid.qualities.mil_f_8785c (MIL-F-8785C, 5 Nov 1980).
+"""Tests of phugoid.qualities (MIL-F-8785C, 5 Nov 1980).
 
 Validation source for every expected limit below (typed here independently of
 the data file, so a wrong number in src/phugoid/data/mil_f_8785c.toml fails):
 transcriptions of the specification's text that cite its PDF pages (sources
 S2/S3 of the data file): 3.2.1.2 (p. 12), Table IV (p. 13), Figures 1-3 CAP
 values (pp. 14-16), Table VI (p. 22), Tables VII and VIII (p. 23); cross-checked
-with /work/shared/DOMAIN.md section 6. Figure 3's Level 2 CAP and the omega_n
+with the limits table of docs/flying-qualities.md. Figure 3's Level 2 CAP and the omega_n
 floors are not verified (see docs/flying-qualities.md) and are marked so below.
 
 Boundary tests evaluate each limit at (1 - EPS) and (1 + EPS) times its value
@@ -395,9 +395,9 @@ def test_bad_numbers(kw):
 # Report and JSON shape (issue 7)
 # ---------------------------------------------------------------------------
 def test_issue_example_boeing747_cruise_high():
-    """Validation: DOMAIN.md section 2 gives the 747 cruise-high short period of a
-    correct model as omega_n = 1.322 rad/s, zeta = 0.355 (seed 003 Table 4.1 prints
-    0.3555). Issue 7's example JSON grades it, Class III Category B, as
+    """Validation: a correct stability-axis model of the 747 cruise-high case gives the short period
+    omega_n = 1.322 rad/s, zeta = 0.355 (Gehlot et al. (2019) Table 4.1 prints 1.3201, 0.3555;
+    docs/validation.md). Issue 7's example JSON grades it, Class III Category B, as
     {"criterion": "zeta", "value": 0.355, "level": 1, "margin": 0.055,
     "paragraph": "3.2.2.1.2"}: Table IV Category B Level 1 is 0.30-2.00.
     Tolerance 1e-12 on the margin."""
@@ -533,3 +533,110 @@ def test_cli_unknown_condition(fake_api, capsys):
     from phugoid.cli.main import main
     assert main(["qualities", "fake747", "--condition", "nope", "--category", "B"]) == 2
     assert "cruise_high" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------------------
+# Verdicts that rest on assumed data are estimates (issue 10)
+# ---------------------------------------------------------------------------
+def _phugoid_cli(*args):
+    import pathlib
+    import subprocess
+    exe = pathlib.Path(sys.executable).with_name("phugoid")
+    return subprocess.run([str(exe), *args], capture_output=True, text=True, timeout=60)
+
+
+def _entries(stdout, mode):
+    return [e for e in json.loads(stdout)["modes"] if e["mode"] == mode]
+
+
+def test_xv5a_phugoid_verdict_is_marked_estimate_in_cli_json():
+    """Regression (issue 10): the XV-5A phugoid rests on an assumed trim C_D1 and a
+    speed-independent thrust (GE (1964) gives neither in its text), so its verdict
+    (m08_sl: Level 3 on T2 = 32.6 s, where GE (1964), in its text on Figure 3.35,
+    gives 37.5 s for the divergent aperiodic mode) is an estimate: the built-in
+    file's `assumed` table says so and the JSON entries carry it."""
+    r = _phugoid_cli("qualities", "xv5a", "-c", "m08_sl", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    ph = _entries(r.stdout, "phugoid")
+    assert ph and all(e.get("estimate") is True and "C_D1" in e["basis"] for e in ph)
+    for mode in ("short_period", "dutch_roll", "roll_mode", "spiral"):
+        assert all("estimate" not in e for e in _entries(r.stdout, mode)), mode
+    assert "phugoid: an estimate" in r.stderr
+
+
+def _with_assumed(tmp_path, text):
+    import pathlib
+
+    import phugoid
+    src = pathlib.Path(phugoid.load_aircraft("boeing747").path).read_text(encoding="utf-8")
+    p = tmp_path / "b747_assumed.toml"
+    p.write_text(src + "\n" + text, encoding="utf-8")
+    return p
+
+
+def test_assumed_tables_reach_the_condition_and_the_cli(tmp_path):
+    """The top-level `assumed` table applies to every condition; a condition's own
+    table adds modes and overrides the basis of a mode."""
+    import phugoid
+    p = _with_assumed(tmp_path, '[assumed]\nphugoid = "drag assumed"\n\n'
+                                '[conditions.cruise_high.assumed]\nphugoid = "thrust law assumed"\n'
+                                'dutch_roll = "Cn_r   assumed"\n')
+    ac = phugoid.load_aircraft(p)
+    assert dict(ac.condition("cruise_high").assumed) == {"phugoid": "thrust law assumed",
+                                                         "dutch_roll": "Cn_r assumed"}
+    assert dict(ac.condition("approach").assumed) == {"phugoid": "drag assumed"}
+    r = _phugoid_cli("qualities", str(p), "-c", "cruise_high", "--format", "json")
+    assert r.returncode == 0, r.stderr
+    assert {e["basis"] for e in _entries(r.stdout, "phugoid")} == {"thrust law assumed"}
+    assert {e["basis"] for e in _entries(r.stdout, "dutch_roll")} == {"Cn_r assumed"}
+    assert all("estimate" not in e for e in _entries(r.stdout, "short_period"))
+    table = _phugoid_cli("qualities", str(p), "-c", "cruise_high").stdout
+    rows = [ln for ln in table.splitlines() if ln.startswith(("phugoid", "short_period"))]
+    assert rows and all(("(estimate)" in ln) == ln.startswith("phugoid") for ln in rows)
+    assert "note: phugoid: an estimate, resting on assumed data: thrust law assumed" in table
+
+
+@pytest.mark.parametrize("text, key", [
+    ('[assumed]\nphugiod = "x"\n', "assumed.phugiod"),
+    ('[assumed]\nphugoid = 3\n', "assumed.phugoid"),
+    ('[assumed]\nphugoid = "  "\n', "assumed.phugoid"),
+    ('[conditions.approach.assumed]\nspiral = ["x"]\n', "assumed.spiral"),
+])
+def test_bad_assumed_table_is_a_one_line_error(tmp_path, text, key):
+    """Unknown mode (with a hint), a basis that is not text, or empty: refused in one line."""
+    import phugoid
+    p = _with_assumed(tmp_path, text)
+    with pytest.raises(DataError) as exc:
+        phugoid.load_aircraft(p)
+    msg = str(exc.value)
+    assert len(msg.splitlines()) == 1 and str(p) in msg
+    assert exc.value.key == key
+    if "phugiod" in text:
+        assert "did you mean 'phugoid'" in msg
+
+
+def test_evaluate_marks_assumed_modes_as_estimates():
+    """Python API: `assumed` marks every criterion of the mode and its overall entry."""
+    r = evaluate(aircraft_class="III", category="B", sp_omega_n=1.322, sp_zeta=0.355,
+                 ph_zeta=0.05, ph_omega_n=0.06, assumed={"phugoid": "C_D1 assumed"})
+    ph = r.criteria("phugoid") + (r.overall("phugoid"),)
+    assert all(c.estimate and c.basis == "C_D1 assumed" for c in ph)
+    assert not any(c.estimate for c in r.criteria("short_period"))
+    assert r.to_dict()["modes"][-1] == {"mode": "phugoid", "criterion": "overall", "value": None,
+                                        "level": 1, "margin": None, "paragraph": "3.2.1.2",
+                                        "estimate": True, "basis": "C_D1 assumed"}
+    assert r.level_text("phugoid") == "1 (estimate)" and r.level_text("short_period") == "1"
+    assert r.level_text("spiral") == "-"
+    assert r.notes[-1] == "phugoid: an estimate, resting on assumed data: C_D1 assumed"
+    # a mode not checked is not marked and gets no note
+    r2 = evaluate(aircraft_class="III", category="B", roll_tau_s=1.0, assumed={"phugoid": "x"})
+    assert r2.notes == () and not any(c.estimate for c in r2.modes)
+    with pytest.raises(DataError):
+        evaluate(aircraft_class="III", category="B", roll_tau_s=1.0, assumed={"phugiod": "x"})
+
+
+def test_format_level_estimate():
+    from phugoid.qualities import format_level
+    assert format_level(3, estimate=True) == "3 (estimate)"
+    assert format_level(4, estimate=True) == ">3 (estimate)"
+    assert (format_level(4), format_level(None, estimate=True)) == (">3", "-")

@@ -104,7 +104,7 @@ def test_overwrites_a_previous_report_atomically(tmp_path, run_cli):
 def test_sections_degrade_to_notes(monkeypatch):
     """A section whose analysis fails (here the approximations and the transfer functions) leaves a
     note in place of the section instead of stopping the report."""
-    import phugoid.report.build as B
+    import phugoid.report.approx_transfer as B
 
     def broken(*args, **kwargs):
         raise ModelError("broken on purpose")
@@ -156,3 +156,95 @@ def test_html_in_headless_chromium(xv5a_html, tmp_path):
     for key in KEY_TABLES_XV5A:
         assert key in ids, key
     assert dom.count("<table") >= 20
+
+
+# ---------------------------------------------------------------------------
+# --out: what may be replaced (issue 10). Each refusal is one line, exit 2, before the work.
+# ---------------------------------------------------------------------------
+def _one_line_error(code, err, *words):
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 2, err
+    assert len(lines) == 1 and lines[0].startswith("phugoid: error: "), err
+    for w in words:
+        assert w in lines[0], (w, err)
+
+
+def test_out_in_a_folder_that_cannot_be_written_is_one_line_error(run_cli):
+    """`report --out /proc/r.html` raised FileNotFoundError from the temporary file (exit 70)."""
+    code, out, err = run_cli("report", "bizjet", "--out", "/proc/r.html", "--dpi", "20")
+    _one_line_error(code, err, "--out", "/proc")
+    assert out == ""
+
+
+def test_out_file_name_too_long_is_one_line_error(tmp_path, run_cli):
+    """A 300-character file name raised OSError (File name too long, exit 70)."""
+    name = "r" * 295 + ".html"
+    code, _, err = run_cli("report", "bizjet", "--out", str(tmp_path / name), "--dpi", "20")
+    _one_line_error(code, err, "--out", "file name")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_out_fifo_device_or_link_to_a_device_is_refused(tmp_path, run_cli):
+    """The rename replaced a FIFO, a device node or a link to one by a regular file; they are refused
+    and stay what they were."""
+    import os
+    import stat
+
+    fifo = tmp_path / "pipe.html"
+    os.mkfifo(fifo)
+    code, _, err = run_cli("report", "bizjet", "--out", str(fifo), "--dpi", "20")
+    _one_line_error(code, err, "--out", "not a regular file")
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+
+    link = tmp_path / "null.html"
+    link.symlink_to(os.devnull)
+    code, _, err = run_cli("report", "bizjet", "--out", str(link), "--dpi", "20")
+    _one_line_error(code, err, "--out", "not a regular file")
+    assert link.is_symlink() and os.readlink(link) == os.devnull
+
+    dev = tmp_path / "dev.html"
+    try:   # a copy of /dev/null's node; needs CAP_MKNOD (root), otherwise that part is skipped
+        os.mknod(dev, 0o600 | stat.S_IFCHR, os.stat(os.devnull).st_rdev)
+    except (PermissionError, OSError):
+        return
+    code, _, err = run_cli("report", "bizjet", "--out", str(dev), "--dpi", "20")
+    _one_line_error(code, err, "--out", "not a regular file")
+    assert stat.S_ISCHR(os.lstat(dev).st_mode)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dev.html", "null.html", "pipe.html"]
+
+
+def test_out_symlink_is_written_through_to_its_target(tmp_path, run_cli):
+    """A symbolic link named by --out stays a link; its target receives the report (documented in --help)."""
+    target = tmp_path / "real.html"
+    target.write_text("old")
+    target.chmod(0o640)
+    link = tmp_path / "link.html"
+    link.symlink_to(target.name)
+    code, stdout, err = run_cli("report", "bizjet", "--out", str(link), "--dpi", "20")
+    assert code == 0, err
+    assert link.is_symlink() and target.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+    assert (target.stat().st_mode & 0o777) == 0o640          # the replaced file keeps its permissions
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link.html", "real.html"]
+
+
+def test_help_says_what_out_replaces(run_cli):
+    code, out, _ = run_cli("report", "--help")
+    text = " ".join(out.split())
+    assert code == 0
+    for words in ("existing regular file of that name is replaced", "symbolic link is followed",
+                  "device, FIFO or socket"):
+        assert words in text, words
+
+
+def test_html_is_autoescaped():
+    """The HTML comes from an autoescaped template: text from the data file cannot inject markup."""
+    from phugoid.report.document import Document, Paragraph, Section, Table
+
+    doc = Document(title="<script>x</script>", subtitle="a & b", meta={"aircraft_file": '"f".toml'},
+                   sections=(Section("S <i>", (Paragraph("<b>bold</b>"), Table(("<h>",), (("<c>",),), id='a"b')),),))
+    page = render(doc)
+    assert "<script>x" not in page and "&lt;script&gt;x&lt;/script&gt;" in page
+    assert "&lt;b&gt;bold&lt;/b&gt;" in page and "<th>&lt;h&gt;</th>" in page
+    assert 'id="a"b"' not in page and ('id="a&#34;b"' in page or 'id="a&quot;b"' in page)
+    md = render(doc, format="markdown")
+    assert "<b>bold</b>" in md                                   # Markdown is text: not escaped

@@ -76,7 +76,7 @@ def test_first_order_and_sign_convention():
 
 
 # ---------------------------------------------------------------------------
-# Quartic conditions and diagnosis (seed 003 section 2.2; DOMAIN.md section 5)
+# Quartic conditions and diagnosis (Gehlot et al. (2019) section 2.2)
 # ---------------------------------------------------------------------------
 
 def _quartic(pair1, pair2):
@@ -92,7 +92,7 @@ def test_quartic_conditions_values():
 
 
 def test_quartic_first_column_is_named_conditions():
-    """First column A, B, (BC - AD)/B, R/(BC - AD), E (seed 003 section 2.2)."""
+    """First column A, B, (BC - AD)/B, R/(BC - AD), E (Gehlot et al. (2019) section 2.2)."""
     c = _quartic((1.2, 2.0), (0.05, 0.01))
     r = routh_hurwitz(c)
     q = r.quartic
@@ -132,13 +132,13 @@ def test_marginal_quartic_diagnoses():
 
 
 def test_b747_cruise_high_quartic_is_stable():
-    """Seed 003 (Boeing 747, cruise high: 40,000 ft, M 0.9): characteristic
+    """Gehlot et al. (2019) (Boeing 747, cruise high: 40,000 ft, M 0.9): characteristic
     equation coefficients A1..E1 from the report's MATLAB script (its
     Napolitano closed forms), with the Cl typo corrected
-    ((Xu + XTu)(...) for Xu + XTu(...), DOMAIN.md section 2). The report
+    ((Xu + XTu)(...) for Xu + XTu(...), docs/validation.md "Corrections to the source data"). The report
     says the cruise case satisfies the Routh-Hurwitz criterion; its Table 4.1
     gives short period 1.3201 rad/s, 0.3555 and phugoid 0.0333 rad/s,
-    0.9625, which the roots reproduce to 0.5 % (DOMAIN.md: a correct
+    0.9625, which the roots reproduce to 0.5 % (docs/validation.md: a correct
     state-space model gives 1.322/0.355 and 0.0332/0.961; the report's
     phugoid is 0.2 % off that)."""
     S, cbar, U1, theta1, q1, g = 5500.0, 27.3, 871.0, 2.4 / 57.3, 222.8, 32.2

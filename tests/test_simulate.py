@@ -14,9 +14,10 @@ from phugoid.core import inputs as I
 from phugoid.core.lsim import lsim_zoh, zoh_discretize, zoh_simulate
 from phugoid.errors import DataError, ModelError, PhugoidError
 from phugoid.linear.model import LinearModel
-from phugoid.linear.response import TimeHistory, initial_condition_responses, simulate_linear
+from phugoid.linear.response import initial_condition_responses, simulate_linear
+from phugoid.linear.timehistory import TimeHistory
 
-# Stengel business jet, hybrid states (V, gamma, q, alpha), DOMAIN.md sec. 7 / seed 000
+# Stengel business jet, hybrid states (V, gamma, q, alpha), Stengel (2012), bizjet slide
 F = np.array([[-0.0185, -9.8067, 0, 0], [0.0019, 0, 0, 1.2709],
               [0, 0, -1.2794, -7.9856], [-0.0019, 0, 1, -1.2709]])
 G = np.array([[0, 4.6645], [0, 0], [-9.069, 0], [0, 0]])
@@ -137,10 +138,10 @@ def test_single_run_imports_neither_numba_nor_scipy_signal():
 # simulate_linear on real models
 # ---------------------------------------------------------------------------
 
-def test_747_seed003_response_matches_lsim(b747):
+def test_747_b747_study_response_matches_lsim(b747):
     """Validation: scipy.signal.lsim (interp=False) on the 747 cruise-high model
-    and seed 003 manoeuvre 1 (single doublet impulse); 1e-10 relative."""
-    t, de = I.seed003_maneuver("seed003-1")
+    and Gehlot et al. (2019) manoeuvre 1 (single doublet impulse); 1e-10 relative."""
+    t, de = I.b747_study_maneuver("b747-study-1")
     th = simulate_linear(b747, t, {"elevator": de})
     B = b747.B[:, [b747.input_index("elevator")]]
     _, _, x_ref = scipy.signal.lsim((b747.A, B, np.eye(4), np.zeros((4, 1))), de, t, interp=False)
@@ -152,7 +153,7 @@ def test_747_seed003_response_matches_lsim(b747):
 def test_step_steady_state_equals_dc_gain():
     """Validation: final-value theorem, x_ss = -A^-1 B u for a stable model
     (bizjet, elevator step); after 2000 s the slowest mode (sigma = -8.43e-3/s,
-    DOMAIN.md sec. 7) has decayed to 5e-8, so tolerance 1e-6 relative. The
+    Stengel (2012), bizjet slide) has decayed to 5e-8, so tolerance 1e-6 relative. The
     whole history also equals the closed form A^-1 (expm(A t) - I) B u, 1e-9."""
     t = np.arange(40001) * 0.05
     th = simulate_linear(BIZJET, t, {"elevator": np.full(t.size, 0.01)})
@@ -182,7 +183,7 @@ def test_throttle_step_dc_gain_with_throttle_input():
 
 
 def test_initial_condition_responses():
-    """Stengel's four unit initial conditions (seed 000/001) on the 0-6 s scale."""
+    """Stengel's four unit initial conditions (Stengel (2012)/001) on the 0-6 s scale."""
     t = np.arange(601) * 0.01
     res = initial_condition_responses(BIZJET, t)
     assert len(res) == 4
@@ -207,7 +208,7 @@ def test_short_period_block_is_a_submodel():
 # ---------------------------------------------------------------------------
 
 def test_derived_outputs_consistent_with_states(b747):
-    """Validation: definitions (Stengel seed 001: n_z = (V/g)(q - alpha_dot);
+    """Validation: definitions (Stengel Stengel (2014a): n_z = (V/g)(q - alpha_dot);
     gamma = theta - alpha; h_dot = V gamma; n_z at x ahead adds x q_dot / g),
     checked against central differences and trapezoidal integration of the
     simulated states; free response (smooth), dt = 0.01 s, tolerance 1e-4 of the peak."""
@@ -234,7 +235,7 @@ def test_derived_outputs_consistent_with_states(b747):
 def test_nz_jumps_with_elevator_step(b747):
     """Validation: n_z = (V/g)(q - alpha_dot) has a direct elevator term, so an
     elevator step gives n_z(0) = -(V0/g) B[alpha, elevator] de at once (Stengel,
-    seed 001: n_z = (V_N/g)(L_alpha/V_N alpha + L_dE/V_N dE)); 1e-12 relative."""
+    Stengel (2014a): n_z = (V_N/g)(L_alpha/V_N alpha + L_dE/V_N dE)); 1e-12 relative."""
     t = np.arange(101) * 0.01
     de = 0.01
     th = simulate_linear(b747, t, {"elevator": np.full(t.size, de)}, outputs=("n_z",))
@@ -247,7 +248,7 @@ def test_forms_agree_alpha_from_w(b747):
     derived as w/V0 equals the napolitano-form state; 1e-9 relative."""
     ac = phugoid.load_aircraft("boeing747")
     stab = phugoid.longitudinal_model(ac, "cruise_high", form="stability")
-    t, de = I.seed003_maneuver("seed003-3")
+    t, de = I.b747_study_maneuver("b747-study-3")
     h1 = simulate_linear(b747, t, {"elevator": de})
     h2 = simulate_linear(stab, t, {"elevator": de})
     for name in ("alpha", "theta", "q", "n_z", "h"):
@@ -261,7 +262,7 @@ def test_forms_agree_alpha_from_w(b747):
 @pytest.mark.parametrize("wind, state, scale", [("u_wind", "u", 1.0), ("alpha_wind", "alpha", 1.0),
                                                 ("w_wind", "alpha", None)])
 def test_constant_wind_equals_initial_air_relative_offset(b747, wind, state, scale):
-    """Validation: with L = -A[:, u] and L = -A[:, alpha] (Stengel seed 000:
+    """Validation: with L = -A[:, u] and L = -A[:, alpha] (Stengel Stengel (2012):
     df/dV_wind = -df/dV, df/dalpha_wind = -df/dalpha), a wind step w0 from t = 0
     is the free response of the air-relative state x - w0 e_state from
     x(0) = 0: x(t) = w0 e + expm(A t)(-w0 e); 1e-10 relative."""
@@ -289,7 +290,7 @@ def test_wind_errors(b747):
 # ---------------------------------------------------------------------------
 
 def test_csv_columns_and_units(b747, tmp_path):
-    t, de = I.seed003_maneuver("seed003-1")
+    t, de = I.b747_study_maneuver("b747-study-1")
     th = simulate_linear(b747, t[:401], {"elevator": de[:401]})
     for units, ucol, f in (("SI", "u_mps", 1.0), ("imperial", "u_ftps", 1 / 0.3048)):
         path = tmp_path / f"r_{units}.csv"
@@ -390,12 +391,12 @@ def test_cli_simulate_doublet_csv(tmp_path, capsys):
 
 def test_cli_simulate_maneuver_imperial_matches_library(tmp_path, b747):
     out = tmp_path / "m.csv"
-    assert _cli("simulate", "boeing747", "-c", "cruise_high", "--maneuver", "seed003-2", "--units", "imperial",
+    assert _cli("simulate", "boeing747", "-c", "cruise_high", "--maneuver", "b747-study-2", "--units", "imperial",
                 "--out", str(out)) == 0
     header = out.read_text().splitlines()[0].split(",")
     assert "u_ftps" in header and "h_ft" in header
     data = np.loadtxt(out, delimiter=",", skiprows=1)
-    t, de = I.seed003_maneuver("seed003-2")
+    t, de = I.b747_study_maneuver("b747-study-2")
     np.testing.assert_allclose(data[:, 0], t, rtol=0, atol=1e-9)
     np.testing.assert_allclose(np.radians(data[:, header.index("de_deg")]), de, rtol=1e-9, atol=1e-14)
     th = simulate_linear(b747, t, {"elevator": de})
@@ -429,9 +430,9 @@ def test_cli_simulate_input_csv_and_refusals(tmp_path, capsys):
 @pytest.mark.parametrize("argv, match", [
     (("--input", "doublet"), "--amplitude-deg"),
     (("--input", "step", "--amplitude-deg", "1", "--control", "u_wind"), "--amplitude"),
-    (("--maneuver", "seed003-7"), "seed003-1"),
+    (("--maneuver", "b747-study-7"), "b747-study-1"),
     ((), "nothing to simulate"),
-    (("--maneuver", "seed003-1", "--input", "step"), "one of"),
+    (("--maneuver", "b747-study-1", "--input", "step"), "one of"),
     (("--x0", "beta=1"), "no state 'beta'"),
 ])
 def test_cli_simulate_errors(argv, match, capsys):
@@ -441,7 +442,7 @@ def test_cli_simulate_errors(argv, match, capsys):
 
 
 def test_cli_simulate_aircraft_errors_come_from_loader(capsys):
-    assert _cli("simulate", "no_such_plane", "--maneuver", "seed003-1") == 2
+    assert _cli("simulate", "no_such_plane", "--maneuver", "b747-study-1") == 2
     assert "no built-in aircraft" in capsys.readouterr().err
-    assert _cli("simulate", "boeing747", "-c", "cruise_mid", "--maneuver", "seed003-1") == 2
+    assert _cli("simulate", "boeing747", "-c", "cruise_mid", "--maneuver", "b747-study-1") == 2
     assert "unknown condition" in capsys.readouterr().err

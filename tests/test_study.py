@@ -4,7 +4,7 @@ Most checks are physics identities of the documented model (qbar = rho V^2/2 at
 constant density, C_L1 = W/(qbar S), C_m_alpha = -C_L_alpha (h_n - h)); the
 density ratio for altitude changes is checked against the U.S. Standard
 Atmosphere 1976 (NOAA-S/T 76-1562, Table I: rho(0) = 1.2250 kg/m^3,
-rho(10 km) = 0.41351 kg/m^3, rel. 1e-4).  Seed 000's fighter tables cannot be
+rho(10 km) = 0.41351 kg/m^3, rel. 1e-4).  Stengel (2012)'s fighter tables cannot be
 reproduced (the fighter's data are not in the seeds); only their layout is
 followed.
 """
@@ -17,7 +17,8 @@ import pytest
 
 import phugoid
 from phugoid.errors import ModelError, PhugoidError
-from phugoid.envelope.study import PARAMETERS, parameter_study, parse_range, vary_condition
+from phugoid.envelope.study import MAX_POINTS, PARAMETERS, parameter_study, parse_range
+from phugoid.linear.conditions import vary_condition
 from phugoid.units import FT, KT
 
 
@@ -150,3 +151,67 @@ def test_errors(b747, b747_lon):
         vary_condition(b747, dim, V=200.0)
     assert vary_condition(b747, dim, mass=2e5).mass == 2e5
     assert all(u for _, _, u in PARAMETERS.values())
+
+
+# ---------------------------------------------------------------------------
+# issue 10: bad ranges on the command line are one-line DataErrors, exit 2
+# ---------------------------------------------------------------------------
+BAD_RANGES = {
+    "airspeed=0:inf:1": "STOP",              # was OverflowError
+    "airspeed=-inf:300:10": "START",
+    "airspeed=nan:300:10": "START",          # was "expected numbers"
+    "airspeed=100:nan:10": "STOP",
+    "airspeed=100:300:nan": "STEP",
+    "airspeed=100:300:inf": "STEP",
+    "airspeed=100:300:0": "STEP",
+    "airspeed=100:300:-10": "STEP",
+    "airspeed=300:100:10": "STEP",
+    "airspeed=0:1e308:1e-308": "points",     # count overflows: was OverflowError
+    "airspeed=-1e308:1e308:1": "points",     # STOP - START overflows: was OverflowError
+    "airspeed=0:1e308:1": "points",          # was a 309-digit point count
+    "airspeed=100:300:1e-9": "points",
+    "airspeed=200,1e400": "1e400",           # overflows to inf
+    "airspeed=200,,300": "empty",
+    "airspeed=1:2:3:4": "4 parts",
+    "airspeed=a:300:10": "'a'",
+    "airspeed": "=",
+    "=1:2:1": "NAME",
+    "airspeed=": "values",
+}
+
+
+@pytest.mark.parametrize("text,reason", list(BAD_RANGES.items()))
+def test_cli_bad_range_is_one_line_error_naming_the_option(run_cli, text, reason):
+    """`phugoid study --vary BAD` exits 2 with one line naming --vary, the text, the fault and the form."""
+    code, out, err = run_cli("study", "boeing747", "-c", "cruise_high", "--vary", text)
+    assert code == 2 and out == ""
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and len(lines[0]) < 400, err
+    assert lines[0].startswith("phugoid: error: --vary: bad range ")
+    assert repr(text) in lines[0] and reason in lines[0] and "NAME=START:STOP:STEP" in lines[0]
+
+
+def test_cli_list_longer_than_max_points_is_refused(run_cli):
+    """A value list is bounded like a range (was accepted: one study point per value)."""
+    values = ",".join(str(200 + 0.01 * k) for k in range(MAX_POINTS + 1))
+    code, _, err = run_cli("study", "boeing747", "-c", "cruise_high", "--vary", f"airspeed={values}")
+    assert code == 2 and f"{MAX_POINTS + 1} values, at most {MAX_POINTS}" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_parse_range_errors_are_data_errors_naming_the_option():
+    for text in BAD_RANGES:
+        with pytest.raises(phugoid.DataError) as e:
+            parse_range(text, option="--vary2")
+        msg = str(e.value)
+        assert "\n" not in msg and msg.startswith("--vary2: bad range ") and repr(text) in msg
+    with pytest.raises(phugoid.DataError, match=r"^--vary: bad range 'a=1\\n2'"):
+        parse_range("a=1\n2")                          # the message stays on one line
+
+
+def test_parse_range_edges_that_are_fine():
+    assert parse_range("airspeed=100:300:1e308")[1].tolist() == [100.0]      # huge step: START only
+    assert parse_range("a=-1e308:1e308:1e308")[1].tolist() == [-1e308, 0.0, 1e308]
+    assert parse_range("a=5:5:-1")[1].tolist() == [5.0]
+    assert parse_range("a=0:1:0.5")[1].tolist() == [0.0, 0.5, 1.0]
+    assert len(parse_range("a=1:2000:1")[1]) == 2000                           # MAX_POINTS exactly

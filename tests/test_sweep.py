@@ -21,7 +21,9 @@ from phugoid.core import modal
 from phugoid.errors import DataError, ModelError
 from phugoid.linear.model import LinearModel
 from phugoid.linear.modes import find_modes
-from phugoid.envelope.sweep import StderrProgress, sweep, table_data
+from phugoid.envelope.progress import StderrProgress
+from phugoid.envelope.sweep import sweep
+from phugoid.envelope.tabulated import table_data
 from phugoid.units import FT
 
 BACKENDS = ["numpy"] + (["numba"] if modal.numba_available() else [])
@@ -67,9 +69,9 @@ def test_tabulated_points_reproduce_the_condition_models(xv5a, backend):
 
 
 def test_xv5a_table_3_8_and_3_11_roots(xv5a):
-    """Validation: GE report R64FPD151 (seed 002) Table 3.8 (elastic, controls fixed), short period
+    """Validation: GE report R64FPD151 (GE (1964)) Table 3.8 (elastic, controls fixed), short period
     at M 0.6 S.L. -3.487 +/- j2.555 and at M 0.6 20,000 ft -1.806 +/- j2.362 (0.5 % tolerance;
-    DOMAIN.md reports 0.3 %); Table 3.11 dutch roll at M 0.6 S.L. -1.093 +/- j5.597 and at
+    docs/validation.md reports 0.3 %); Table 3.11 dutch roll at M 0.6 S.L. -1.093 +/- j5.597 and at
     M 0.8 20,000 ft -0.710 +/- j3.719 (2 % on omega_n and 5 % on the real part)."""
     res = sweep(xv5a, mach=[0.6, 0.8], altitude=[0.0, 20000 * FT])
     sp = res.mode("short_period").eigenvalue

@@ -3,11 +3,11 @@
 Validation sources:
 * python-control 0.10 ``ss2tf`` (independent implementation): every numerator and
   denominator coefficient within 1e-8 of the largest coefficient of the polynomial.
-* seed 003 section 2.1: the closed-form Cramer's-rule coefficients (typo-free)
+* Gehlot et al. (2019) section 2.1: the closed-form Cramer's-rule coefficients (typo-free)
   against the state-space numerators, 1e-10 relative; its Appendix A script's typos
   reproduced with ``script_typos=True`` give Table 4.1 (short period 1.3201 rad/s,
   0.3555; phugoid 0.0333 rad/s, 0.9625) to the printed digits with theta1 = alpha1.
-* seed 000: bizjet G matrix (throttle column [4.6645, 0, 0, 0] m/s^2 per unit) for
+* Stengel (2012): bizjet G matrix (throttle column [4.6645, 0, 0, 0] m/s^2 per unit) for
   Stengel's "steady-state response to a 10 % thrust increase"; the answer follows
   analytically from the printed F and G: dV = 0, dgamma = 0.1 * 4.6645 / 9.8067 rad.
 """
@@ -23,9 +23,10 @@ import pytest
 import phugoid
 from phugoid.core import cramer as CC
 from phugoid.errors import ModelError
+from phugoid.linear.steady import steady_state
 from phugoid.linear.transfer import (condition_characteristic_equation, condition_model, condition_transfer_function,
-                              cramer_transfer_functions, output_names, output_row, steady_state,
-                              transfer_function, transfer_functions, with_wind_inputs)
+                                     cramer_transfer_functions, output_names, output_row, transfer_function,
+                                     transfer_functions, with_wind_inputs)
 
 control = pytest.importorskip("control")
 
@@ -71,7 +72,7 @@ def test_against_python_control(acname, cname, axes):
 @pytest.mark.parametrize("cname", ["approach", "cruise_low", "cruise_high"])
 @pytest.mark.parametrize("inp", ["elevator", "stabilizer"])
 def test_cramer_closed_form_matches_state_space(b747, cname, inp):
-    """Seed 003's Cramer coefficients (typos corrected) = state-space numerators times A1, 1e-10 rel."""
+    """Gehlot et al. (2019)'s Cramer coefficients (typos corrected) = state-space numerators times A1, 1e-10 rel."""
     cond = b747.condition(cname)
     for c in (cond, dataclasses.replace(cond, gamma0=0.1)):  # also with g sin(theta1) terms active
         ac = b747.with_condition(c)
@@ -79,7 +80,7 @@ def test_cramer_closed_form_matches_state_space(b747, cname, inp):
         A1 = cr["den"][0]
         ce = condition_characteristic_equation(ac, c)
         np.testing.assert_allclose(cr["den"] / A1, ce.coefficients, rtol=1e-10, atol=1e-14)
-        np.testing.assert_allclose(ce.seed003, cr["den"], rtol=1e-12)
+        np.testing.assert_allclose(ce.cramer_quartic, cr["den"], rtol=1e-12)
         for out in ("u", "alpha", "theta"):
             tf = condition_transfer_function(ac, c, output=out, input=inp)
             ref = cr[out] / A1
@@ -111,7 +112,7 @@ def test_cramer_with_x_delta_and_thrust_terms():
 
 
 def test_script_typos_reproduce_table_4_1(b747):
-    """Seed 003 Table 4.1 = roots of the script's characteristic equation (Cl typo, theta1 = alpha1)."""
+    """Gehlot et al. (2019) Table 4.1 = roots of the script's characteristic equation (Cl typo, theta1 = alpha1)."""
     c = b747.condition("cruise_high")
     den = cramer_transfer_functions(b747, c, script_typos=True, theta1=c.alpha0)["den"]
     r = [x for x in np.roots(den) if x.imag > 0]
@@ -197,7 +198,7 @@ def test_wind_columns_in_other_forms(b747):
 
 
 def test_stengel_thrust_example():
-    """Seed 000 bizjet, 10 % thrust increase (delta_T = 0.1): airspeed unchanged, flight path +0.0476 rad,
+    """Stengel (2012) bizjet, 10 % thrust increase (delta_T = 0.1): airspeed unchanged, flight path +0.0476 rad,
     in the 4th-order model and in the 2x2 phugoid approximation alike."""
     biz = phugoid.load_aircraft("bizjet")
     full = steady_state(phugoid.longitudinal_model(biz, "cruise", form="hybrid"), {"throttle": 0.1})
@@ -233,13 +234,13 @@ def test_errors(b747):
         steady_state(six, {"elevator": 0.01})
 
 
-def test_characteristic_equation_seed003_scaling(b747):
-    """seed003 A1 = V - Z_alphadot [m/s] (seed 003 section 2.1)."""
+def test_characteristic_equation_cramer_quartic_scaling(b747):
+    """The study's quartic A1 = V - Z_alphadot [m/s] (Gehlot et al. (2019) section 2.1)."""
     from phugoid.linear.approx import napolitano_derivatives
     nd = napolitano_derivatives(b747, "cruise_high")
     ce = condition_characteristic_equation(b747, "cruise_high")
-    assert ce.seed003[0] == pytest.approx(nd["V"] - nd["Zalphadot"], rel=1e-14)
+    assert ce.cramer_quartic[0] == pytest.approx(nd["V"] - nd["Zalphadot"], rel=1e-14)
     assert ce.coefficients[0] == 1.0
     assert ce.routh().stable
     d = ce.to_dict()
-    assert set(d["seed003"]) == set("ABCDE")
+    assert set(d["cramer_quartic"]) == set("ABCDE")

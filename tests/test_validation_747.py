@@ -1,4 +1,4 @@
-"""Boeing 747 (seed 003: Gehlot et al., "Simulation of Longitudinal Dynamic Stability of
+"""Boeing 747 (Gehlot et al. (2019): Gehlot et al., "Simulation of Longitudinal Dynamic Stability of
 Boeing 747", RTU Kota 2018-19; data Tables 3.1-3.4, results Table 4.1, script Appendix A).
 
 Published (Table 4.1, "Exact Solution", cruise high, 40,000 ft, M 0.9):
@@ -61,8 +61,8 @@ def test_cruise_high_stability_axes(ac):
     assert abs(ph.wn / 0.0333 - 1) < 0.05 and abs(ph.zeta / 0.9625 - 1) < 0.03
 
 
-def seed003_quartic(ac, cname, theta1, typo=False):
-    """Seed 003 Appendix A characteristic-equation coefficients Al..El, transcribed
+def cramer_quartic(ac, cname, theta1, typo=False):
+    """Gehlot et al. (2019) Appendix A characteristic-equation coefficients Al..El, transcribed
     (typo corrected unless ``typo``), in the script's own ft/slug units."""
     c = ac.condition(cname)
     d, co = c.derivatives, c.coefficients
@@ -96,11 +96,11 @@ def seed003_quartic(ac, cname, theta1, typo=False):
 
 
 @pytest.mark.parametrize("cname", ["approach", "cruise_low", "cruise_high"])
-def test_state_space_agrees_with_seed003_cramer_quartic(ac, cname):
+def test_state_space_agrees_with_the_747_study_cramer_quartic(ac, cname):
     """Cross-check (independent formula, not a published number): the roots of the
     seed-003 Cramer's-rule quartic (typo corrected, theta1 = 0) equal our eigenvalues
     at all three conditions to 1e-9 relative."""
-    roots = np.sort_complex(np.roots(seed003_quartic(ac, cname, 0.0)))
+    roots = np.sort_complex(np.roots(cramer_quartic(ac, cname, 0.0)))
     ev = np.sort_complex(phugoid.longitudinal_model(ac, cname).eigenvalues())
     assert np.allclose(roots, ev, rtol=1e-9, atol=1e-12)
 
@@ -109,7 +109,7 @@ def test_script_typo_explains_remaining_digits(ac):
     """With theta1 = alpha1 and the Cl typo kept, the quartic reproduces Table 4.1
     to its last printed digit (1.3201/0.3555, 0.0333/0.9625): the table was computed
     with the typo.  Tolerance: half a unit of the last printed digit."""
-    r = np.roots(seed003_quartic(ac, "cruise_high", math.radians(2.4), typo=True))
+    r = np.roots(cramer_quartic(ac, "cruise_high", math.radians(2.4), typo=True))
     r = sorted([x for x in r if x.imag > 0], key=abs)
     ph, sp = r[0], r[-1]
     assert abs(abs(sp) - 1.3201) <= 0.00005 + 1e-12

@@ -1,4 +1,4 @@
-"""Stengel's business jet against seed 000 (Stengel, MAE 331 lecture "Linearized
+"""Stengel's business jet against Stengel (2012) (Stengel, MAE 331 lecture "Linearized
 Longitudinal Equations of Motion", 2012, slide "Comparison of Bizjet Fourth- and
 Second-Order Models and Eigenvalues").
 
@@ -30,7 +30,7 @@ def pair(vals, fast):
 
 
 def test_fourth_order_eigenvalues_printed_digits(model):
-    # seed 000: -8.43e-03 +/- 1.24e-01j (zeta 6.78E-02, wn 1.24E-01); -1.28e+00 +/- 2.83e+00j (4.11E-01, 3.10E+00)
+    # Stengel (2012): -8.43e-03 +/- 1.24e-01j (zeta 6.78E-02, wn 1.24E-01); -1.28e+00 +/- 2.83e+00j (4.11E-01, 3.10E+00)
     ev = model.eigenvalues()
     ph, sp = pair(ev, False), pair(ev, True)
     assert (sig(ph.real), sig(ph.imag)) == (-8.43e-3, 1.24e-1)
@@ -46,7 +46,7 @@ def test_named_modes_match_slide(model):
 
 
 def test_phugoid_block(model):
-    # seed 000 "Phugoid Approximation": F = [[-0.0185, -9.8067], [0.0019, 0]] -> -9.25e-03 +/- 1.36e-01j
+    # Stengel (2012) "Phugoid Approximation": F = [[-0.0185, -9.8067], [0.0019, 0]] -> -9.25e-03 +/- 1.36e-01j
     blk = model.submodel(["V", "gamma"])
     assert np.allclose(blk.A, [[-0.0185, -9.8067], [0.0019, 0.0]])
     lam = pair(blk.eigenvalues(), True)
@@ -56,7 +56,7 @@ def test_phugoid_block(model):
 
 
 def test_short_period_block(model):
-    # seed 000 "Short-Period Approximation": F = [[-1.2794, -7.9856], [1, -1.2709]] -> -1.28 +/- 2.83j
+    # Stengel (2012) "Short-Period Approximation": F = [[-1.2794, -7.9856], [1, -1.2709]] -> -1.28 +/- 2.83j
     blk = model.submodel(["q", "alpha"])
     lam = pair(blk.eigenvalues(), True)
     assert (sig(lam.real), sig(lam.imag)) == (-1.28, 2.83)

@@ -1,4 +1,4 @@
-"""XV-5A against GE report R64FPD151 (seed 002), elastic airframe, controls fixed.
+"""XV-5A against GE report R64FPD151 (GE (1964)), elastic airframe, controls fixed.
 
 Inputs: Tables 3.3, 3.4, 3.6 and section 6.3 geometry (built-in ``xv5a``; inferred
 inputs listed in its notes).  Published results:
@@ -74,5 +74,5 @@ def test_phi_over_v_e_uses_equivalent_sideslip(ac):
     """The report's phi/v_e column uses equivalent velocity v_e = v sqrt(sigma): at
     20,000 ft (sigma = 0.5332, ARDC) the true-velocity ratio is sqrt(sigma) times it."""
     dr = phugoid.find_modes(phugoid.lateral_model(ac, "m06_20k"))["dutch_roll"]
-    sigma = 0.0012673 / 0.0023769  # ARDC densities, DOMAIN.md section 8
+    sigma = 0.0012673 / 0.0023769  # ARDC 1959 densities, as GE (1964) uses them
     assert dr.roll_slip_ratio / dr.roll_slip_ratio_equivalent == pytest.approx(np.sqrt(sigma), rel=2e-4)

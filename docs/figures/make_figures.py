@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 import phugoid
-from phugoid.core.inputs import seed003_maneuver
+from phugoid.core.inputs import b747_study_maneuver
 from phugoid.plotting import mode_shape_plot, overlay_plot, pole_map_plot, time_history_plot
 from phugoid.linear.response import simulate_linear
 
@@ -22,7 +22,7 @@ def main():
     lon = phugoid.longitudinal_model(b747, "cruise_high")
 
     # the Boeing 747 study's grid: the 747 at cruise-high after the study's manoeuvre 1
-    t, de = seed003_maneuver("seed003-1")
+    t, de = b747_study_maneuver("b747-study-1")
     th = simulate_linear(lon, t, {"elevator": de}, name="Boeing 747 cruise_high, b747-study-1 (single doublet impulse)")
     time_history_plot(th, units="imperial").savefig(HERE / "b747_study_1.png", dpi=DPI)
 

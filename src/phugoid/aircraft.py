@@ -5,13 +5,14 @@ Objects are frozen: :meth:`Aircraft.with_condition` and
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import Mapping
 
 import numpy as np
 
-from phugoid.errors import UnknownConditionError
+from phugoid.errors import PhugoidError, UnknownConditionError
 from phugoid.surfaces import Controls
 
 
@@ -67,6 +68,11 @@ class FlightCondition:
         ``"stability"`` or ``"body"`` (form b only can be ``"body"``).
     matrices : mapping
         Form c: ``{"longitudinal": MatrixData, "lateral": MatrixData}``.
+    assumed : mapping
+        Mode name (``"phugoid"``, ``"short_period"``, ``"dutch_roll"``,
+        ``"roll_mode"``, ``"spiral"``) -> what its numbers rest on that the
+        source does not give; flying-qualities verdicts of those modes are
+        estimates (the file's ``[assumed]`` tables, aircraft's and condition's).
     """
 
     name: str
@@ -95,11 +101,13 @@ class FlightCondition:
     matrices: Mapping[str, MatrixData] = field(default_factory=dict)
     axes_available: tuple[str, ...] = ()
     category: str | None = None
+    assumed: Mapping[str, str] = field(default_factory=dict)
 
     def __post_init__(self):
         object.__setattr__(self, "coefficients", _frozen(self.coefficients))
         object.__setattr__(self, "derivatives", _frozen(self.derivatives))
         object.__setattr__(self, "matrices", _frozen(self.matrices))
+        object.__setattr__(self, "assumed", _frozen(self.assumed))
 
     @property
     def weight(self) -> float:
@@ -198,3 +206,23 @@ class Aircraft:
         """A new Aircraft with ``cond`` added (or replacing the one of the same name)."""
         conds = [c for c in self.conditions if c.name != cond.name] + [cond]
         return replace(self, conditions=tuple(conds))
+
+
+def names_the_aircraft(fn):
+    """Decorator for analyses ``fn(aircraft, condition, ...)``: a PhugoidError they raise names the
+    aircraft's file (or built-in name) and the condition, so every message says where the data were."""
+
+    @functools.wraps(fn)
+    def wrapper(aircraft, condition=None, *args, **kwargs):
+        try:
+            return fn(aircraft, condition, *args, **kwargs)
+        except PhugoidError as exc:
+            if not isinstance(aircraft, Aircraft):
+                raise
+            cname = condition.name if isinstance(condition, FlightCondition) else condition
+            located = exc.located(source=aircraft.path or aircraft.name, condition=cname)
+            if located is exc:
+                raise
+            raise located from None
+
+    return wrapper

@@ -7,8 +7,50 @@ status 2; it never shows a traceback for these.
 from __future__ import annotations
 
 
+def _one_line(text) -> str:
+    """``text`` with its line breaks escaped, so that a message naming it stays on one line."""
+    s = str(text)
+    return s if s == " ".join(s.splitlines()) and "\n" not in s else s.encode("unicode_escape").decode("ascii")
+
+
 class PhugoidError(Exception):
-    """Base class of every error phugoid raises on purpose."""
+    """Base class of every error phugoid raises on purpose.
+
+    ``source`` (file or aircraft name), ``condition`` and ``key``, where given, lead the message:
+    ``plane.toml, condition 'cruise', key 'Cm_alpha': expected a number``.
+    """
+
+    def __init__(self, message: str = "", *, source: str | None = None,
+                 condition: str | None = None, key: str | None = None):
+        where = []
+        if source:
+            where.append(_one_line(source))
+        if condition:
+            where.append(f"condition '{_one_line(condition)}'")
+        if key:
+            where.append(f"key '{_one_line(key)}'")
+        prefix = ", ".join(where)
+        super().__init__(f"{prefix}: {message}" if prefix else message)
+        self.message = message
+        self.source = source
+        self.condition = condition
+        self.key = key
+
+    def located(self, *, source: str | None = None, condition: str | None = None):
+        """The same error with the file and condition named, unless it names them already."""
+        if self.source or not source:
+            return self
+        msg = getattr(self, "message", str(self))
+        if str(source) in msg:          # the message names the file already
+            return self
+        if condition and msg.startswith(f"condition '{condition}': "):
+            msg = msg[len(f"condition '{condition}': "):]
+        elif condition and f"condition '{condition}'" in msg:
+            condition = None
+        new = type(self).__new__(type(self))
+        PhugoidError.__init__(new, msg, source=source, condition=condition, key=self.key)
+        new.__dict__.update({k: v for k, v in self.__dict__.items() if k not in ("source", "condition", "key")})
+        return new
 
 
 class DataError(PhugoidError, ValueError):
@@ -17,21 +59,6 @@ class DataError(PhugoidError, ValueError):
     The message names the file, the condition and the key, and says what is
     expected.
     """
-
-    def __init__(self, message: str, *, source: str | None = None,
-                 condition: str | None = None, key: str | None = None):
-        where = []
-        if source:
-            where.append(str(source))
-        if condition:
-            where.append(f"condition '{condition}'")
-        if key:
-            where.append(f"key '{key}'")
-        prefix = ": ".join([", ".join(where)]) if where else ""
-        super().__init__(f"{prefix}: {message}" if prefix else message)
-        self.source = source
-        self.condition = condition
-        self.key = key
 
 
 class UnknownAircraftError(DataError):
@@ -49,7 +76,13 @@ class ModelError(PhugoidError):
 class TrimError(PhugoidError):
     """A trim that did not converge; carries the residual and closest point."""
 
-    def __init__(self, message: str, *, residual=None, point=None):
-        super().__init__(message)
+    def __init__(self, message: str = "", *, residual=None, point=None, **where):
+        super().__init__(message, **where)
         self.residual = residual
         self.point = point
+
+
+class PhugoidWarning(UserWarning):
+    """Base class of phugoid's warnings: data that work but look wrong (a thrust law far from any
+    engine's, a trim above the throttle limit).  The command line prints each as one line,
+    ``phugoid: warning: ...``."""

@@ -1,10 +1,22 @@
 """Helpers shared by the command modules."""
 from __future__ import annotations
 
+import argparse
 import json
 import math
 
 from phugoid.errors import PhugoidError
+
+
+def finite_float(text: str) -> float:
+    """argparse type: a finite number (``nan``, ``inf`` and overflowing literals are refused)."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'") from None
+    if not math.isfinite(x):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got '{text}'")
+    return x
 
 
 def add_aircraft_args(p, *, all_flag=True):
@@ -34,3 +46,24 @@ def _clean(o):
 
 def dumps(obj) -> str:
     return json.dumps(_clean(obj), indent=2)
+
+
+def save_figure(fig, path, *, fmt=None):
+    """Save a matplotlib figure to ``path`` (a temporary file of :class:`phugoid.io.outputs.OutputFiles`)."""
+    try:
+        fig.savefig(path, dpi=110, format=fmt)
+    except OSError as exc:
+        raise PhugoidError(f"cannot write {path}: {exc.strerror or exc}") from None
+    except ValueError as exc:
+        raise PhugoidError(f"cannot save figure {path}: {exc}") from None
+    finally:
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)
+
+
+def figure_format(path) -> str:
+    """The figure format named by the extension of ``path`` (``png``, ``pdf`` ...)."""
+    import os
+
+    return os.path.splitext(os.fspath(path))[1].lstrip(".").lower()

@@ -17,7 +17,7 @@ Notes
 Sources, by function:
 
 * :func:`short_period_literal`, :func:`phugoid_literal`: Stengel, MAE 331
-  "Linearized Longitudinal Equations of Motion" (seed 000), slides
+  "Linearized Longitudinal Equations of Motion" (Stengel (2012)), slides
   "Approximate Short-Period Roots" (L_q = 0) and "Approximate Phugoid Roots"
   (gamma_N = 0): omega_n = sqrt(-M_alpha - M_q L_alpha/V),
   zeta = (L_alpha/V - M_q)/(2 omega_n); omega_n = sqrt(g L_V / V),
@@ -28,11 +28,11 @@ Sources, by function:
   Control*, 2nd ed. (1998), section 4.4 (short-period approximation with
   Z_alphadot = Z_q = 0, u0 + Z_q ~ u0):
   s^2 - (M_q + M_alphadot + Z_alpha/u0) s + (Z_alpha M_q/u0 - M_alpha) = 0.
-  It reproduces seed 003 Table 4.2 (1.3328 rad/s, 0.3530).
+  It reproduces Gehlot et al. (2019) Table 4.2 (1.3328 rad/s, 0.3530).
 * :func:`short_period_napolitano`, :func:`phugoid_napolitano`: Napolitano,
   *Aircraft Dynamics: From Modeling to Simulation* (2012), ch. 4 (the 2x2
-  determinants reproduced in seed 003, sections 2.3.1-2.3.2), from the
-  Laplace-domain system of seed 003 with u = 0 (short period) and
+  determinants reproduced in Gehlot et al. (2019), sections 2.3.1-2.3.2), from the
+  Laplace-domain system of Gehlot et al. (2019) with u = 0 (short period) and
   alpha = 0 with the pitching-moment equation dropped (phugoid).
 """
 from __future__ import annotations
@@ -89,7 +89,7 @@ def roots2(c1, c0):
 
 # --------------------------------------------------------------------- short period
 def short_period_literal(M_alpha, M_q, L_alpha_V):
-    """Stengel's literal short-period approximation (seed 000, L_q = 0).
+    """Stengel's literal short-period approximation (Stengel (2012), L_q = 0).
 
     Parameters
     ----------
@@ -109,7 +109,7 @@ def short_period_literal(M_alpha, M_q, L_alpha_V):
     Notes
     -----
     Characteristic polynomial of the (q, alpha) block
-    [[M_q, M_alpha], [1, -L_alpha/V]] (seed 000, "Approximate Short-Period
+    [[M_q, M_alpha], [1, -L_alpha/V]] (Stengel (2012), "Approximate Short-Period
     Roots"): Delta(s) = s^2 + (L_alpha/V - M_q) s - (M_alpha + M_q L_alpha/V).
     """
     M_alpha, M_q, L = _a(M_alpha), _a(M_q), _a(L_alpha_V)
@@ -117,7 +117,7 @@ def short_period_literal(M_alpha, M_q, L_alpha_V):
 
 
 def short_period_nelson(Z_alpha, M_alpha, M_alphadot, M_q, V):
-    """Nelson's short-period approximation (Z_alphadot = Z_q = 0), as used by seed 003.
+    """Nelson's short-period approximation (Z_alphadot = Z_q = 0), as used by Gehlot et al. (2019).
 
     Parameters
     ----------
@@ -139,7 +139,7 @@ def short_period_nelson(Z_alpha, M_alpha, M_alphadot, M_q, V):
     Notes
     -----
     Nelson (1998), section 4.4; it is the Napolitano 2x2 determinant
-    (:func:`short_period_napolitano`) with Z_alphadot = Z_q = 0.  Seed 003
+    (:func:`short_period_napolitano`) with Z_alphadot = Z_q = 0.  Gehlot et al. (2019)
     Table 4.2 (Boeing 747, 40,000 ft, M 0.9) prints 1.3328 rad/s, 0.3530.
     """
     Z_alpha, M_alpha, M_ad, M_q, V = map(_a, (Z_alpha, M_alpha, M_alphadot, M_q, V))
@@ -164,7 +164,7 @@ def short_period_napolitano(Z_alpha, Z_alphadot, Z_q, M_alpha, M_alphadot, M_q, 
 
     Notes
     -----
-    Determinant of the (alpha, theta) 2x2 system of seed 003 section 2.3.1,
+    Determinant of the (alpha, theta) 2x2 system of Gehlot et al. (2019) section 2.3.1,
     [[s (V - Z_alphadot) - Z_alpha, -(Z_q + V) s + g sin(theta1)],
     [-(M_alphadot s + M_alpha), s (s - M_q)]], with the g sin(theta1) term
     dropped (then a factor s divides out).  Identical to the characteristic
@@ -178,7 +178,7 @@ def short_period_napolitano(Z_alpha, Z_alphadot, Z_q, M_alpha, M_alphadot, M_q, 
 
 # --------------------------------------------------------------------- phugoid
 def phugoid_literal(L_V_over_V, D_V, g):
-    """Stengel's literal phugoid approximation (seed 000, gamma_N = 0).
+    """Stengel's literal phugoid approximation (Stengel (2012), gamma_N = 0).
 
     Parameters
     ----------
@@ -198,7 +198,7 @@ def phugoid_literal(L_V_over_V, D_V, g):
     Notes
     -----
     Characteristic polynomial of the (V, gamma) block [[-D_V, -g], [L_V/V, 0]]
-    (seed 000, "Approximate Phugoid Roots"): s^2 + D_V s + g L_V/V.
+    (Stengel (2012), "Approximate Phugoid Roots"): s^2 + D_V s + g L_V/V.
     """
     L, D_V, g = map(_a, (L_V_over_V, D_V, g))
     return D_V + 0.0 * L, g * L
@@ -229,10 +229,10 @@ def phugoid_napolitano(X_u, Z_u, Z_q, V, g, theta1=0.0):
 
     Notes
     -----
-    Determinant of seed 003 section 2.3.2's (u, theta) system
+    Determinant of Gehlot et al. (2019) section 2.3.2's (u, theta) system
     [[s - X_u, g cos(theta1)], [-Z_u, -(Z_q + V) s + g sin(theta1)]],
     divided by -(V + Z_q).  With theta1 = alpha1 = 2.4 deg it reproduces
-    seed 003 Table 4.2's phugoid (0.0452 rad/s, 0.7307).
+    Gehlot et al. (2019) Table 4.2's phugoid (0.0452 rad/s, 0.7307).
     """
     Xu, Zu, Zq, V, g, th = map(_a, (X_u, Z_u, Z_q, V, g, theta1))
     W = V + Zq
@@ -256,7 +256,7 @@ def phugoid_lanchester(V, g, L_over_D):
 
     Notes
     -----
-    Seed 000, slide "Approximate Phugoid Roots" (constant thrust, no
+    Stengel (2012), slide "Approximate Phugoid Roots" (constant thrust, no
     compressibility; F. W. Lanchester, *Aerodonetics*, 1908).
     """
     V, g, LD = map(_a, (V, g, L_over_D))

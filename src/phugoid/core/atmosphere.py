@@ -12,7 +12,7 @@ over it:
     when ``ambiance`` is absent (or with ``backend="builtin"``).
 ``"ardc1959"``
     The ARDC Model Atmosphere, 1959 (Minzner, Champion and Pond,
-    AFCRC-TR-59-267), the atmosphere of the XV-5A report (seed 002), 0 km to
+    AFCRC-TR-59-267), the atmosphere of the XV-5A report (GE (1964)), 0 km to
     90 km geometric (and its troposphere extended to -5 km).
 
 Comparison of the models

@@ -1,6 +1,6 @@
 """Closed-form longitudinal transfer-function coefficients by Cramer's rule.
 
-The Laplace-domain longitudinal equations of seed 003 (section 2.1; Roskam,
+The Laplace-domain longitudinal equations of Gehlot et al. (2019) (section 2.1; Roskam,
 *Airplane Flight Dynamics*, Part I, ch. 5; Napolitano, *Aircraft Dynamics*,
 2012, ch. 4), in stability axes, per unit mass and inertia::
 
@@ -17,7 +17,7 @@ The seed's Appendix A script implements these with typos.  ``script_typos``
 reproduces them, for comparison with its printed tables:
 
 1. ``Cl``: ``Xu + XTu*(...)`` where ``(Xu + XTu)*(...)`` is meant (C1);
-   this is the only one that affects seed 003 Table 4.1.
+   this is the only one that affects Gehlot et al. (2019) Table 4.1.
 2. ``Bu``: ``-xdeltaE*(... + zdeltaE*Xalpha)``: the Z_d X_alpha term is
    multiplied by -X_d (zero for the 747, whose X_de = 0).
 3. ``Dalpha``: the signs of the Z_d and M_d terms are reversed and
@@ -83,7 +83,7 @@ def longitudinal_coefficients(*, Xu, Xalpha, Zu, Zalpha, Zalphadot, Zq, Mu, Malp
 
     Notes
     -----
-    Seed 003 section 2.1 (expressions for A..E and for the numerators),
+    Gehlot et al. (2019) section 2.1 (expressions for A..E and for the numerators),
     checked here term by term against the 3x3 determinant above.
     """
     Xu, Xa, Zu, Za, Zad, Zq = map(_a, (Xu, Xalpha, Zu, Zalpha, Zalphadot, Zq))

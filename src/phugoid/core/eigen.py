@@ -3,7 +3,7 @@
 Notes
 -----
 For lambda = sigma + j omega_d (XV-5A report, GE R64FPD151, Tables 3.7-3.13;
-DOMAIN.md section 4): omega_n = |lambda|, zeta = -sigma/omega_n,
+docs/equations.md "Mode metrics"): omega_n = |lambda|, zeta = -sigma/omega_n,
 P = 2 pi/omega_d, T_1/2 = ln 2/(-sigma) for sigma < 0, T_2 = ln 2/sigma for
 sigma > 0, C_1/2 = T_1/2/P (cycles to half amplitude), and for a real root
 the time constant tau = -1/lambda.

@@ -130,7 +130,7 @@ def level_flight_CL(weight, qbar, S):
     Lift equals weight in level, unaccelerated flight, the thrust component
     normal to the flight path neglected (Nelson, *Flight Stability and
     Automatic Control*, 2nd ed., ch. 2), as the XV-5A report assumes for its
-    "trimmed level flight" conditions (seed 002).
+    "trimmed level flight" conditions (GE (1964)).
     """
     return np.asarray(weight, dtype=float) / (np.asarray(qbar, dtype=float) * S)
 
@@ -195,7 +195,8 @@ def level_lateral_matrices(d, *, mass, Ix, Iz, Ixz, U0, g, theta0=0.0):
     -----
     Etkin & Reid eq. 4.9,19: [[Ix, -Ixz], [-Ixz, Iz]] (p_dot, r_dot) = (L, N),
     so p_dot = (Iz L + Ixz N)/D and r_dot = (Ixz L + Ix N)/D with
-    D = Ix Iz - Ixz^2 (the primed derivatives of DOMAIN.md section 3).
+    D = Ix Iz - Ixz^2, equivalent to the primed-derivative form of the lateral equations
+    (docs/equations.md, "Linear equations").
     """
     get = lambda k: np.asarray(d.get(k, 0.0), dtype=float)  # noqa: E731
     m = np.asarray(mass, dtype=float)

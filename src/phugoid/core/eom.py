@@ -6,7 +6,7 @@ SI units and radians.  Every function accepts Python floats (then it uses
 shape (one element per flight condition or per perturbation, for batched
 trim and linearisation) and returns a tuple of state derivatives.
 
-Three forms (Stengel, seeds 000 and 004):
+Three forms (Stengel (2012) and Stengel (2014b)):
 
 ``body_longitudinal``
     (u, w, q, theta) and optionally range x and altitude z (down), body axes.
@@ -26,6 +26,15 @@ every aerodynamic model of phugoid), and solves the implicit equation exactly:
 alpha_dot is one scalar, so the solve is a division.  With the ``*_ad``
 arguments left at 0 the equations are the explicit textbook ones.
 
+The alpha_dot of these terms is the rate of the *air-relative* angle of
+attack, the one the forces depend on.  The states are earth-relative; in a
+wind, pass the air-relative velocity as well (``u_air``, ``w_air`` of the
+body forms, ``V_air`` with ``eps`` of the hybrid form).  In a steady uniform
+wind the air-relative velocity obeys the same equations as the
+earth-relative one in still air (the wind's body components turn with the
+body: d/dt of the wind in body axes is -omega x wind), so for the same
+air-relative state the air-relative derivatives do not depend on the wind.
+
 Sign conventions: body x forward, y right, z down; earth x north (forward
 for the longitudinal forms), z down; the product of inertia
 I_xz = integral of x z dm enters the inertia tensor as -I_xz (Etkin & Reid,
@@ -39,7 +48,7 @@ import numpy as np
 
 __all__ = ["body_longitudinal", "hybrid_longitudinal", "rigid_body", "euler_rates",
            "earth_velocity", "body_to_earth", "hybrid_from_body", "body_from_hybrid",
-           "rotational_accelerations"]
+           "rotational_accelerations", "stability_wind_to_earth"]
 
 
 def _zero(*values) -> bool:
@@ -71,7 +80,7 @@ def euler_rates(p, q, r, phi, theta):
 
     Notes
     -----
-    Seed 004, "Rate of change of angular position":
+    Stengel (2014b), "Rate of change of angular position":
     phi_dot = p + (q sin phi + r cos phi) tan theta,
     theta_dot = q cos phi - r sin phi,
     psi_dot = (q sin phi + r cos phi) sec theta.
@@ -92,7 +101,7 @@ def body_to_earth(phi, theta, psi):
 
     Notes
     -----
-    Seed 004, "Rate of change of translational position".
+    Stengel (2014b), "Rate of change of translational position".
     """
     phi, theta, psi = np.broadcast_arrays(np.asarray(phi, float), np.asarray(theta, float),
                                           np.asarray(psi, float))
@@ -109,7 +118,7 @@ def earth_velocity(u, v, w, phi, theta, psi):
 
     Notes
     -----
-    Seed 004: x_dot = cos(theta) cos(psi) u + (-cos(phi) sin(psi) + sin(phi)
+    Stengel (2014b): x_dot = cos(theta) cos(psi) u + (-cos(phi) sin(psi) + sin(phi)
     sin(theta) cos(psi)) v + (sin(phi) sin(psi) + cos(phi) sin(theta) cos(psi)) w,
     and likewise for y and z (z down).
     """
@@ -119,6 +128,32 @@ def earth_velocity(u, v, w, phi, theta, psi):
     yd = ct * ss * u + (cf * cs + sf * st * ss) * v + (-sf * cs + cf * st * ss) * w
     zd = -st * u + sf * ct * v + cf * ct * w
     return xd, yd, zd
+
+
+def stability_wind_to_earth(dw, gamma0: float):
+    """Earth-axis wind from components along the trim stability axes.
+
+    Parameters
+    ----------
+    dw : array_like, shape (..., 2) or (..., 3)
+        Wind along the trim velocity (positive forward), [to the right,] and
+        normal to it (positive down) [m/s]: (u_wind, w_wind) or (u_wind,
+        v_wind, w_wind); these directions are fixed in the earth (heading 0).
+    gamma0 : float
+        Trim flight-path angle [rad].
+
+    Returns
+    -------
+    ndarray, the shape of ``dw``
+        (x forward, [y right,] z down) earth-axis wind [m/s].
+    """
+    dw = np.asarray(dw, dtype=float)
+    cg, sg = math.cos(gamma0), math.sin(gamma0)
+    if dw.shape[-1] == 3:
+        uw, vw, ww = dw[..., 0], dw[..., 1], dw[..., 2]
+        return np.stack([uw * cg + ww * sg, vw, -uw * sg + ww * cg], axis=-1)
+    uw, ww = dw[..., 0], dw[..., 1]
+    return np.stack([uw * cg + ww * sg, -uw * sg + ww * cg], axis=-1)
 
 
 def rotational_accelerations(p, q, r, L, M, N, *, Ix, Iy, Iz, Ixz):
@@ -137,14 +172,14 @@ def rotational_accelerations(p, q, r, L, M, N, *, Ix, Iy, Iz, Ixz):
     -----
     Euler's equations I w_dot + w x (I w) = M with the inertia tensor
     [[Ix, 0, -Ixz], [0, Iy, 0], [-Ixz, 0, Iz]], solved for the rates
-    (Stevens & Lewis, *Aircraft Control and Simulation*, 2nd ed., eq. 1.5-?;
-    seed 004 "Rate of change of angular velocity"):
+    (Stevens & Lewis, *Aircraft Control and Simulation*, 2nd ed., section 1.5;
+    Stengel (2014b), "Rate of change of angular velocity"):
     Gamma = Ix Iz - Ixz^2,
     p_dot = (Iz L' + Ixz N') / Gamma, r_dot = (Ixz L' + Ix N') / Gamma with
     L' = L + q (Ixz p + (Iy - Iz) r), N' = N + q ((Ix - Iy) p - Ixz r), and
     q_dot = (M - (Ix - Iz) p r - Ixz (p^2 - r^2)) / Iy.
-    The seed's extracted text has lost the sign of the q-coupling group of
-    its r_dot line; the expression here is derived directly from Euler's
+    The extracted text of Stengel (2014b) used for phugoid has lost the sign
+    of the q-coupling group of its r_dot line; the expression here is derived directly from Euler's
     equations (tests/test_eom.py checks energy and angular-momentum
     conservation in torque-free motion).
     """
@@ -161,7 +196,20 @@ def rotational_accelerations(p, q, r, L, M, N, *, Ix, Iy, Iz, Ixz):
 # longitudinal, body axes
 # ---------------------------------------------------------------------------
 
-def body_longitudinal(u, w, q, theta, X, Z, M, *, mass, Iy, g, X_ad=0.0, Z_ad=0.0, M_ad=0.0):
+def _alpha_dot(ua, wa, ua_dot0, wa_dot0, X_ad, Z_ad, mass):
+    """Air-relative alpha_dot solved with the forces per unit alpha_dot [rad/s].
+
+    alpha = atan(w_a/u_a), so alpha_dot = (u_a w_a_dot - w_a u_a_dot)/(u_a^2 + w_a^2)
+    with u_a_dot = u_a_dot0 + X_ad alpha_dot/m, w_a_dot = w_a_dot0 + Z_ad alpha_dot/m: one
+    linear equation in alpha_dot.
+    """
+    V2 = ua * ua + wa * wa
+    ad0 = (ua * wa_dot0 - wa * ua_dot0) / V2
+    return ad0 / (1.0 - (ua * Z_ad - wa * X_ad) / (mass * V2))
+
+
+def body_longitudinal(u, w, q, theta, X, Z, M, *, mass, Iy, g, X_ad=0.0, Z_ad=0.0, M_ad=0.0,
+                      u_air=None, w_air=None):
     """Longitudinal equations in body axes.
 
     Parameters
@@ -183,6 +231,9 @@ def body_longitudinal(u, w, q, theta, X, Z, M, *, mass, Iy, g, X_ad=0.0, Z_ad=0.
         Gravitational acceleration [m/s^2].
     X_ad, Z_ad, M_ad : float or array
         Force [N s/rad] and moment [N m s/rad] per unit alpha_dot.
+    u_air, w_air : float or array, optional
+        Body-axis velocity relative to the air [m/s], in a steady uniform
+        wind; default (still air) ``u``, ``w``.
 
     Returns
     -------
@@ -193,12 +244,13 @@ def body_longitudinal(u, w, q, theta, X, Z, M, *, mass, Iy, g, X_ad=0.0, Z_ad=0.
 
     Notes
     -----
-    Seed 000, "6th-order longitudinal equations of motion":
+    Stengel (2012), "6th-order longitudinal equations of motion":
     u_dot = X/m - g sin(theta) - q w, w_dot = Z/m + g cos(theta) + q u,
     x_dot = cos(theta) u + sin(theta) w, z_dot = -sin(theta) u + cos(theta) w,
-    q_dot = M/I_yy, theta_dot = q.  With alpha = atan(w/u),
-    alpha_dot = (u w_dot - w u_dot)/(u^2 + w^2) is solved together with the
-    forces that depend on it.
+    q_dot = M/I_yy, theta_dot = q.  With the air-relative angle of attack
+    alpha = atan(w_a/u_a), alpha_dot = (u_a w_a_dot - w_a u_a_dot)/(u_a^2 + w_a^2)
+    is solved together with the forces that depend on it, where (steady
+    wind) u_a_dot = X/m - g sin(theta) - q w_a and w_a_dot = Z/m + g cos(theta) + q u_a.
     """
     m = _ns(theta)
     st, ct = m.sin(theta), m.cos(theta)
@@ -206,10 +258,11 @@ def body_longitudinal(u, w, q, theta, X, Z, M, *, mass, Iy, g, X_ad=0.0, Z_ad=0.
     wd = Z / mass + g * ct + q * u
     qd = M / Iy
     if not _zero(X_ad, Z_ad, M_ad):
-        V2 = u * u + w * w
-        ad0 = (u * wd - w * ud) / V2
-        k = 1.0 - (u * Z_ad - w * X_ad) / (mass * V2)
-        ad = ad0 / k
+        if u_air is None:
+            ad = _alpha_dot(u, w, ud, wd, X_ad, Z_ad, mass)
+        else:
+            ua, wa = u_air, w_air
+            ad = _alpha_dot(ua, wa, X / mass - g * st - q * wa, Z / mass + g * ct + q * ua, X_ad, Z_ad, mass)
         ud = ud + X_ad * ad / mass
         wd = wd + Z_ad * ad / mass
         qd = qd + M_ad * ad / Iy
@@ -221,7 +274,7 @@ def body_longitudinal(u, w, q, theta, X, Z, M, *, mass, Iy, g, X_ad=0.0, Z_ad=0.
 # ---------------------------------------------------------------------------
 
 def hybrid_longitudinal(V, gamma, q, alpha, T, D, L, M, *, mass, Iy, g, thrust_incidence=0.0,
-                        D_ad=0.0, L_ad=0.0, M_ad=0.0, eps=0.0):
+                        D_ad=0.0, L_ad=0.0, M_ad=0.0, eps=0.0, V_air=None):
     """Stengel's hybrid longitudinal equations.
 
     Parameters
@@ -247,11 +300,15 @@ def hybrid_longitudinal(V, gamma, q, alpha, T, D, L, M, *, mass, Iy, g, thrust_i
         Stengel's i: angle of the thrust line above the body x axis [rad];
         the thrust makes the angle alpha + i with the velocity.
     D_ad, L_ad, M_ad : float or array
-        Drag, lift [N s/rad] and moment [N m s/rad] per unit alpha_dot.
+        Drag, lift [N s/rad] and moment [N m s/rad] per unit alpha_dot of the
+        air-relative angle of attack.
     eps : float or array
         Angle from the earth-relative to the air-relative velocity [rad]
         (a wind normal to the flight path; 0 in still air): the lift and drag
         vectors are turned by it.
+    V_air : float or array, optional
+        Speed relative to the air [m/s], in a steady uniform wind; default
+        (still air) ``V``.
 
     Returns
     -------
@@ -261,17 +318,22 @@ def hybrid_longitudinal(V, gamma, q, alpha, T, D, L, M, *, mass, Iy, g, thrust_i
 
     Notes
     -----
-    Seed 000, "Hybrid longitudinal equations of motion":
+    Stengel (2012), "Hybrid longitudinal equations of motion":
     V_dot = [T cos(alpha + i) - D - m g sin(gamma)] / m,
     gamma_dot = [T sin(alpha + i) + L - m g cos(gamma)] / (m V),
     q_dot = M / I_yy, alpha_dot = q - gamma_dot; and x_dot = V cos(gamma),
-    h_dot = V sin(gamma).  The alpha_dot terms are solved exactly:
-    alpha_dot = (q - gamma_dot_0) / (1 + L_ad / (m V)).
+    h_dot = V sin(gamma).  The alpha_dot terms are solved exactly: in still
+    air alpha_dot = (q - gamma_dot_0) / (1 + L_ad / (m V)).  In a steady
+    wind the forces see the air-relative angle of attack, whose rate is
+    q minus the turning rate of the air-relative velocity,
+    (V gamma_dot cos(eps) - V_dot sin(eps)) / V_air (the wind is constant, so
+    the air-relative velocity changes as the earth-relative one does).
     """
     m = _ns(V, gamma, alpha)
     sg, cg = m.sin(gamma), m.cos(gamma)
     ai = alpha + thrust_incidence
-    if _zero(eps):
+    still = _zero(eps) and V_air is None
+    if still:
         Ft = T * m.cos(ai) - D
         Fn = T * m.sin(ai) + L
     else:
@@ -283,10 +345,21 @@ def hybrid_longitudinal(V, gamma, q, alpha, T, D, L, M, *, mass, Iy, g, thrust_i
     qd = M / Iy
     ad = q - gd
     if not _zero(L_ad, D_ad, M_ad):
-        ad = ad / (1.0 + L_ad / (mass * V))
-        gd = q - ad
-        Vd = Vd - D_ad * ad / mass
-        qd = qd + M_ad * ad / Iy
+        if still:
+            ad = ad / (1.0 + L_ad / (mass * V))
+            gd = q - ad
+            Vd = Vd - D_ad * ad / mass
+            qd = qd + M_ad * ad / Iy
+        else:
+            Va = V if V_air is None else V_air
+            # V_dot = Vd + aV ada, gamma_dot = gd + ag ada, ada = q - (V gamma_dot ce - V_dot se) / Va
+            aV = -(D_ad * ce + L_ad * se) / mass
+            ag = (L_ad * ce - D_ad * se) / (mass * V)
+            ada = (q - (V * gd * ce - Vd * se) / Va) / (1.0 + (V * ag * ce - aV * se) / Va)
+            Vd = Vd + aV * ada
+            gd = gd + ag * ada
+            qd = qd + M_ad * ada / Iy
+            ad = q - gd
     return Vd, gd, qd, ad, V * cg, V * sg
 
 
@@ -308,8 +381,8 @@ def body_from_hybrid(V, gamma, alpha):
 # ---------------------------------------------------------------------------
 
 def rigid_body(u, v, w, p, q, r, phi, theta, psi, X, Y, Z, L, M, N, *, mass, Ix, Iy, Iz, Ixz, g,
-               X_ad=0.0, Z_ad=0.0, M_ad=0.0):
-    """The 12-state rigid-body equations (seed 004).
+               X_ad=0.0, Z_ad=0.0, M_ad=0.0, u_air=None, v_air=None, w_air=None):
+    """The 12-state rigid-body equations (Stengel (2014b)).
 
     Parameters
     ----------
@@ -326,23 +399,28 @@ def rigid_body(u, v, w, p, q, r, phi, theta, psi, X, Y, Z, L, M, N, *, mass, Ix,
     mass [kg], Ix, Iy, Iz, Ixz [kg m^2], g [m/s^2] : float
     X_ad, Z_ad, M_ad : float or array
         Body x, z force [N s/rad] and pitching moment [N m s/rad] per unit
-        alpha_dot (alpha = atan(w/u)).
+        alpha_dot (alpha = atan(w_a/u_a), air-relative).
+    u_air, v_air, w_air : float or array, optional
+        Body-axis velocity relative to the air [m/s], in a steady uniform
+        wind; default (still air) ``u``, ``v``, ``w``.
 
     Returns
     -------
     tuple
         (u_dot, v_dot, w_dot, x_dot, y_dot, z_dot, p_dot, q_dot, r_dot,
-        phi_dot, theta_dot, psi_dot), in the state order of seed 004.
+        phi_dot, theta_dot, psi_dot), in the state order of Stengel (2014b).
 
     Notes
     -----
-    Seed 004, "Rigid-body equations":
+    Stengel (2014b), "Rigid-body equations":
     u_dot = X/m - g sin(theta) + r v - q w,
     v_dot = Y/m + g sin(phi) cos(theta) - r u + p w,
     w_dot = Z/m + g cos(phi) cos(theta) + q u - p v;
     rotational equations :func:`rotational_accelerations`; kinematics
     :func:`earth_velocity` and :func:`euler_rates`.  With v = p = r = phi =
-    psi = 0 these reduce to :func:`body_longitudinal`.
+    psi = 0 these reduce to :func:`body_longitudinal`.  The alpha_dot terms
+    are solved with the air-relative velocity, whose rates in a steady wind
+    are the same equations with (u_a, v_a, w_a) in the rate terms.
     """
     m = _ns(phi, theta)
     sf, cf, st, ct = m.sin(phi), m.cos(phi), m.sin(theta), m.cos(theta)
@@ -351,9 +429,12 @@ def rigid_body(u, v, w, p, q, r, phi, theta, psi, X, Y, Z, L, M, N, *, mass, Ix,
     wd = Z / mass + g * cf * ct + q * u - p * v
     pd, qd, rd = rotational_accelerations(p, q, r, L, M, N, Ix=Ix, Iy=Iy, Iz=Iz, Ixz=Ixz)
     if not _zero(X_ad, Z_ad, M_ad):
-        V2 = u * u + w * w
-        ad0 = (u * wd - w * ud) / V2
-        ad = ad0 / (1.0 - (u * Z_ad - w * X_ad) / (mass * V2))
+        if u_air is None:
+            ad = _alpha_dot(u, w, ud, wd, X_ad, Z_ad, mass)
+        else:
+            ua, va, wa = u_air, v_air, w_air
+            ad = _alpha_dot(ua, wa, X / mass - g * st + r * va - q * wa, Z / mass + g * cf * ct + q * ua - p * va,
+                            X_ad, Z_ad, mass)
         ud = ud + X_ad * ad / mass
         wd = wd + Z_ad * ad / mass
         qd = qd + M_ad * ad / Iy

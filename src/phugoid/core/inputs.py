@@ -7,10 +7,12 @@ surfaces).  Samples are meant for a zero-order hold: ``u[k]`` acts over
 ``start <= t[k] < end`` up to a tolerance of 1e-9 of the time step, so that
 ``0.025 * 200`` lands on 5 s and not on 4.999999.
 
-The five elevator manoeuvres of seed 003 (Appendix A, Boeing 747 MATLAB
-script) are reproduced index for index by :func:`seed003_maneuver`.
+The five elevator manoeuvres of Gehlot et al. (2019) (Appendix A, Boeing 747 MATLAB
+script) are reproduced index for index by :func:`b747_study_maneuver`.
 """
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -18,8 +20,8 @@ from phugoid.errors import DataError
 
 __all__ = [
     "step", "pulse", "impulse", "doublet", "multi_doublet", "three_two_one_one",
-    "chirp", "ramp", "from_samples", "seed003_time", "seed003_maneuver",
-    "SEED003_MANEUVERS", "INPUT_SHAPES", "make_input",
+    "chirp", "ramp", "from_samples", "b747_study_time", "b747_study_maneuver",
+    "B747_STUDY_MANEUVERS", "INPUT_SHAPES", "make_input",
 ]
 
 
@@ -116,8 +118,8 @@ def impulse(t, *, area: float, start: float = 0.0) -> np.ndarray:
     Notes
     -----
     Under a zero-order hold this is a pulse of width ``dt`` and the same area;
-    it tends to the Dirac impulse response as ``dt -> 0``.  Seed 003 calls
-    its 5- and 15-sample pulses "impulses"; those are in :func:`seed003_maneuver`.
+    it tends to the Dirac impulse response as ``dt -> 0``.  Gehlot et al. (2019) calls
+    its 5- and 15-sample pulses "impulses"; those are in :func:`b747_study_maneuver`.
     """
     t = _time(t)
     if t.size < 2:
@@ -138,7 +140,7 @@ def doublet(t, *, amplitude: float, start: float, width: float) -> np.ndarray:
         Sample times [s].
     amplitude : float
         Height of the first half [rad]; pass a negative value for a
-        trailing-edge-up first half (as seed 003 does).
+        trailing-edge-up first half (as Gehlot et al. (2019) does).
     start : float
         Start of the first half [s].
     width : float
@@ -235,8 +237,13 @@ def chirp(t, *, amplitude: float, f0_hz: float, f1_hz: float, start: float, dura
 
     t = _time(t)
     duration = _positive("duration", duration)
-    if not (f0_hz > 0 and f1_hz > 0):
-        raise DataError("f0_hz and f1_hz must be positive frequencies [Hz]")
+    if not (f0_hz > 0 and f1_hz > 0 and math.isfinite(f0_hz) and math.isfinite(f1_hz)):
+        raise DataError("f0_hz and f1_hz must be positive, finite frequencies [Hz]")
+    if t.size > 1:
+        nyquist = 0.5 / float(np.max(np.diff(t)))
+        if max(f0_hz, f1_hz) > nyquist:
+            raise DataError(f"chirp frequencies up to {max(f0_hz, f1_hz):.4g} Hz cannot be sampled at this time "
+                            f"step: keep them below the Nyquist frequency {nyquist:.4g} Hz (or lower --dt)")
     if method not in ("linear", "logarithmic"):
         raise DataError(f"method must be 'linear' or 'logarithmic', got {method!r}")
     on = _window(t, start, start + duration)
@@ -299,16 +306,16 @@ def from_samples(t, t_samples, values, *, kind: str = "hold") -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------
-# seed 003 Appendix A
+# Gehlot et al. (2019) Appendix A
 # ---------------------------------------------------------------------------
 
-#: Seed 003's own degree-to-radian factor (``deg2rad = 1/57.3`` in its script).
-SEED003_DEG_PER_RAD = 57.3
+#: Gehlot et al. (2019)'s own degree-to-radian factor (``deg2rad = 1/57.3`` in its script).
+B747_STUDY_DEG_PER_RAD = 57.3
 
 # Each manoeuvre as the script's sequence of ``for i = a:b, de(i,1) = v/57.3``
 # loops (MATLAB 1-based, inclusive, applied in order so later loops overwrite
 # earlier ones, e.g. ``216:400`` then ``400:415``).  Values in degrees.
-_SEED003_LOOPS: dict[int, tuple[tuple[int, int, float], ...]] = {
+_B747_STUDY_LOOPS: dict[int, tuple[tuple[int, int, float], ...]] = {
     1: ((1, 200, 0.0), (201, 205, -4.0), (206, 1200, 0.0), (1201, 1205, 4.0),
         (1206, 12001, 0.0)),
     2: ((1, 200, 0.0), (201, 215, -4.0), (216, 400, 0.0), (400, 415, 4.0),
@@ -324,17 +331,26 @@ _SEED003_LOOPS: dict[int, tuple[tuple[int, int, float], ...]] = {
         (2501, 12001, 0.0)),
 }
 
-#: Names of the seed 003 manoeuvres (the script's menu entries).
-SEED003_MANEUVERS: dict[str, str] = {
-    "seed003-1": "single doublet impulse",
-    "seed003-2": "multiple doublet impulses",
-    "seed003-3": "single doublet",
-    "seed003-4": "multiple doublets",
-    "seed003-5": "custom sequence (New_by_MS_SIR)",
+#: Names of the Gehlot et al. (2019) manoeuvres (the script's menu entries).
+B747_STUDY_MANEUVERS: dict[str, str] = {
+    "b747-study-1": "single doublet impulse",
+    "b747-study-2": "multiple doublet impulses",
+    "b747-study-3": "single doublet",
+    "b747-study-4": "multiple doublets",
+    "b747-study-5": "custom sequence (New_by_MS_SIR)",
 }
 
+#: Hidden aliases: the manoeuvres' names in phugoid 0.1 (accepted, never listed).
+_OLD_NAMES = {f"seed003-{k}": f"b747-study-{k}" for k in range(1, 6)}
 
-def seed003_time() -> np.ndarray:
+
+def maneuver_name(name: str) -> str:
+    """The current name of a manoeuvre given by its current or its old (0.1) name, case-insensitive."""
+    key = str(name).strip().lower()
+    return _OLD_NAMES.get(key, key)
+
+
+def b747_study_time() -> np.ndarray:
     """The script's time vector ``t = 0:0.025:300`` (12001 samples) [s].
 
     Notes
@@ -350,13 +366,13 @@ def seed003_time() -> np.ndarray:
     return t
 
 
-def seed003_maneuver(name: str | int) -> tuple[np.ndarray, np.ndarray]:
-    """One of the five elevator manoeuvres of seed 003, exactly as its script builds it.
+def b747_study_maneuver(name: str | int) -> tuple[np.ndarray, np.ndarray]:
+    """One of the five elevator manoeuvres of Gehlot et al. (2019), exactly as its script builds it.
 
     Parameters
     ----------
     name : str or int
-        ``"seed003-1"`` ... ``"seed003-5"`` (or 1 ... 5): single doublet
+        ``"b747-study-1"`` ... ``"b747-study-5"`` (or 1 ... 5): single doublet
         impulse, multiple doublet impulses, single doublet, multiple doublets,
         custom sequence.
 
@@ -369,7 +385,7 @@ def seed003_maneuver(name: str | int) -> tuple[np.ndarray, np.ndarray]:
 
     Notes
     -----
-    Seed 003 (Boeing 747 longitudinal simulation, Appendix A, "Small Library
+    Gehlot et al. (2019) (Boeing 747 longitudinal simulation, Appendix A, "Small Library
     of pilot maneuvers").  The script's MATLAB 1-based inclusive ranges are
     applied in order, so overlapping ranges overwrite as in MATLAB: in
     manoeuvre 2 sample 400 (t = 9.975 s) is +4 deg, in manoeuvre 3 sample 400
@@ -379,15 +395,16 @@ def seed003_maneuver(name: str | int) -> tuple[np.ndarray, np.ndarray]:
         number = int(name)
     else:
         key = str(name).strip().lower()
-        if key not in SEED003_MANEUVERS:
-            raise DataError(f"unknown manoeuvre {name!r}: expected one of {', '.join(SEED003_MANEUVERS)}")
+        key = _OLD_NAMES.get(key, key)
+        if key not in B747_STUDY_MANEUVERS:
+            raise DataError(f"unknown manoeuvre {name!r}: expected one of {', '.join(B747_STUDY_MANEUVERS)}")
         number = int(key.rsplit("-", 1)[1])
-    if number not in _SEED003_LOOPS:
-        raise DataError(f"seed 003 manoeuvre number must be 1..5, got {number}")
+    if number not in _B747_STUDY_LOOPS:
+        raise DataError(f"Gehlot et al. (2019) manoeuvre number must be 1..5, got {number}")
     de = np.zeros(12001)
-    for first, last, value_deg in _SEED003_LOOPS[number]:
-        de[first - 1:last] = value_deg / SEED003_DEG_PER_RAD
-    return seed003_time(), de
+    for first, last, value_deg in _B747_STUDY_LOOPS[number]:
+        de[first - 1:last] = value_deg / B747_STUDY_DEG_PER_RAD
+    return b747_study_time(), de
 
 
 # ---------------------------------------------------------------------------

@@ -5,7 +5,7 @@ half-plane without computing them: the number of sign changes down the first
 column equals the number of roots with positive real part.  For the
 longitudinal quartic ``A s^4 + B s^3 + C s^2 + D s + E`` the test reduces to
 the named conditions ``A, B, C, D, E > 0`` and Routh's discriminant
-``R = D (B C - A D) - B^2 E > 0`` (seed 003, section 2.2, after Napolitano,
+``R = D (B C - A D) - B^2 E > 0`` (Gehlot et al. (2019), section 2.2, after Napolitano,
 *Aircraft Dynamics: From Modeling to Simulation*, 2012), which also say
 *how* the aircraft is unstable.
 
@@ -165,7 +165,14 @@ def routh_array(coefficients, *, rtol: float = DEFAULT_RTOL,
     [1.0, 2.0, 1.0, -6.0, 5.0]
     """
     c = _as_coefficients(coefficients)
-    built = _construct(c, rtol=rtol, epsilon=epsilon)
+    with np.errstate(all="ignore"):
+        built = _construct(c, rtol=rtol, epsilon=epsilon)
+        quartic = QuarticConditions.from_coefficients(c) if c.size == 5 else None
+    if not np.all(np.isfinite(built.array)) or (quartic is not None and not all(
+            np.isfinite(getattr(quartic, f, 0.0)) for f in ("R",))):
+        raise DataError("the Routh array overflows: the coefficients span too many orders of magnitude "
+                        f"(largest {np.max(np.abs(c)):.3g}, smallest nonzero "
+                        f"{np.min(np.abs(c[c != 0])):.3g})", key="coefficients")
     arr = built.array
     arr.flags.writeable = False
     return arr, arr[:, 0]
@@ -388,7 +395,7 @@ def routh_hurwitz(coefficients, *, rtol: float = DEFAULT_RTOL,
     For the longitudinal quartic ``A s^4 + B s^3 + C s^2 + D s + E`` with
     ``A > 0`` the first column is ``A, B, (BC - AD)/B, R/(BC - AD), E`` with
     ``R = D (B C - A D) - B^2 E``; stability needs ``A..E > 0`` and
-    ``R > 0`` (seed 003 section 2.2, after Napolitano, *Aircraft Dynamics*,
+    ``R > 0`` (Gehlot et al. (2019) section 2.2, after Napolitano, *Aircraft Dynamics*,
     2012). ``R < 0`` with ``E > 0`` gives two roots in the right
     half-plane, normally an unstable complex pair (oscillatory divergence,
     usually the phugoid); ``E < 0`` gives an odd number of positive real roots
@@ -405,12 +412,18 @@ def routh_hurwitz(coefficients, *, rtol: float = DEFAULT_RTOL,
     2
     """
     c = _as_coefficients(coefficients)
-    built = _construct(c, rtol=rtol, epsilon=epsilon)
+    with np.errstate(all="ignore"):
+        built = _construct(c, rtol=rtol, epsilon=epsilon)
+        quartic = QuarticConditions.from_coefficients(c) if c.size == 5 else None
+    if not np.all(np.isfinite(built.array)) or (quartic is not None and not all(
+            np.isfinite(getattr(quartic, f, 0.0)) for f in ("R",))):
+        raise DataError("the Routh array overflows: the coefficients span too many orders of magnitude "
+                        f"(largest {np.max(np.abs(c)):.3g}, smallest nonzero "
+                        f"{np.min(np.abs(c[c != 0])):.3g})", key="coefficients")
     arr = built.array
     arr.flags.writeable = False
     col = arr[:, 0]
     changes = _sign_changes(col)
-    quartic = QuarticConditions.from_coefficients(c) if c.size == 5 else None
     stable = changes == 0 and not built.zero_rows and not built.epsilon_rows
     diagnosis = _diagnose(c, changes, built, quartic)
     c_ro = c.copy()

@@ -99,4 +99,7 @@ def modal_derivatives(lam, dlam):
         dwn = (np.conj(lam) * dlam).real / wn
         dzeta = -dlam.real / wn + lam.real * dwn / wn ** 2
         return {"dwn": dwn, "dzeta": dzeta, "dtau": nan}
-    return {"dwn": nan, "dzeta": nan, "dtau": (dlam / lam ** 2).real}
+    if lam == 0:        # a neutral root has no time constant, nor a derivative of it
+        return {"dwn": nan, "dzeta": nan, "dtau": nan.copy()}
+    with np.errstate(over="ignore", invalid="ignore"):
+        return {"dwn": nan, "dzeta": nan, "dtau": (dlam / lam ** 2).real}

@@ -18,7 +18,7 @@ What is varied and what is held fixed (form-a, nondimensional data):
   V = V0 M/M0, a ratio to the nominal point, so that printed data whose V and
   M disagree slightly with the atmosphere still reproduce the nominal point);
 * ``altitude`` at constant dynamic pressure (``hold="qbar"``, the default,
-  seed 000's "altitude variation with constant dynamic pressure"), constant
+  Stengel (2012)'s "altitude variation with constant dynamic pressure"), constant
   Mach (``hold="mach"``) or constant true airspeed (``hold="airspeed"``);
   density and speed of sound come from the aircraft's standard atmosphere as
   ratios to the nominal altitude's, so the nominal point is reproduced exactly;
@@ -48,13 +48,13 @@ import numpy as np
 
 from phugoid import units as U
 from phugoid.aircraft import Aircraft, FlightCondition
-from phugoid.errors import ModelError, PhugoidError
-from phugoid.linear.conditions import HOLD, _cond, vary_condition
+from phugoid.errors import DataError, ModelError, PhugoidError
+from phugoid.linear.conditions import _cond, vary_condition
 from phugoid.linear.forms import lateral_model, longitudinal_model
 from phugoid.linear.modes import ModeTable, find_modes, _r
 from phugoid.io.tables import render
 
-__all__ = ["PARAMETERS", "HOLD", "vary_condition", "parse_range", "parameter_study", "StudyPoint", "StudyResult"]
+__all__ = ["PARAMETERS", "MAX_POINTS", "parse_range", "parameter_study", "StudyPoint", "StudyResult"]
 
 LB = 0.45359237  # kg per pound (mass)
 
@@ -79,50 +79,83 @@ PARAMETERS = {
     "xcg": ("xcg", 1.0, "fraction of MAC"),
     "dxcg": ("dxcg", 1.0, "fraction of MAC"),
 }
+#: The most values a range or list may give (one study point each, or each row of a grid).
 MAX_POINTS = 2000
 
 
-def parse_range(text: str):
+def parse_range(text: str, *, option: str = "--vary"):
     """Parse ``name=start:stop:step``, ``name=v1,v2,...`` or ``name=value``.
 
     Parameters
     ----------
     text : str
         ``stop`` is included when it falls on the grid (within 1e-9 of a step).
+    option : str
+        Where the text came from (e.g. ``"--vary2"``), named in error messages.
 
     Returns
     -------
     (name, values) : (str, ndarray)
+        At most :data:`MAX_POINTS` values, all finite.
 
     Raises
     ------
-    PhugoidError
-        A malformed range (one-line message).
+    DataError
+        A malformed range, a value that is not a finite number, a step of 0
+        or away from STOP, or more than :data:`MAX_POINTS` values (one line
+        naming ``option``, the text, the fault and the expected form).
     """
+    def bad(fault):
+        return DataError(f"{option}: bad range {text!r}: {fault}; expected NAME=START:STOP:STEP (STOP included) or "
+                         f"NAME=V1,V2,... with finite numbers and at most {MAX_POINTS} values "
+                         f"(e.g. airspeed=100:300:20)")
+
+    def number(token, what):
+        token = token.strip()
+        if not token:
+            raise bad(f"{what} is empty")
+        try:
+            x = float(token)
+        except ValueError:
+            raise bad(f"{what} {token!r} is not a number") from None
+        if not math.isfinite(x):
+            raise bad(f"{what} {token} is not a finite number")
+        return x
+
     if "=" not in text:
-        raise PhugoidError(f"bad range '{text}': expected NAME=START:STOP:STEP or NAME=V1,V2,... "
-                           f"(e.g. airspeed=100:300:20)")
+        raise bad("no '=' between NAME and the values")
     name, spec = (s.strip() for s in text.split("=", 1))
-    if not name or not spec:
-        raise PhugoidError(f"bad range '{text}': expected NAME=START:STOP:STEP")
-    try:
-        if ":" in spec:
-            parts = [float(p) for p in spec.split(":")]
-            if len(parts) != 3:
-                raise ValueError
-            start, stop, step = parts
-            if step == 0 or (stop - start) * step < 0:
-                raise PhugoidError(f"bad range '{text}': the step must be non-zero and go from START towards STOP")
-            n = int(math.floor((stop - start) / step + 1e-9)) + 1
-            if n > MAX_POINTS:
-                raise PhugoidError(f"bad range '{text}': {n} points, at most {MAX_POINTS}")
+    if not name:
+        raise bad("NAME is empty")
+    if not spec:
+        raise bad("no values after '='")
+    if ":" in spec:
+        parts = spec.split(":")
+        if len(parts) != 3:
+            raise bad(f"{len(parts)} parts separated by ':'")
+        start, stop, step = (number(p, w) for p, w in zip(parts, ("START", "STOP", "STEP")))
+        if step == 0:
+            raise bad("STEP is 0")
+        if (stop - start) * step < 0:
+            raise bad(f"STEP {parts[2].strip()} goes from START {parts[0].strip()} away from STOP {parts[1].strip()}")
+        q = (stop - start) / step
+        if not math.isfinite(q):            # STOP - START overflows
+            q = stop / step - start / step
+        if not q + 1e-9 < MAX_POINTS:
+            count = f"about {q + 1:.3g} points" if math.isfinite(q) else f"more than {MAX_POINTS} points"
+            raise bad(f"{count}, at most {MAX_POINTS}")
+        n = int(math.floor(q + 1e-9)) + 1
+        with np.errstate(over="ignore", invalid="ignore"):
             values = start + step * np.arange(n)
-        else:
-            values = np.array([float(p) for p in spec.split(",")])
-    except ValueError:
-        raise PhugoidError(f"bad range '{text}': expected numbers, as in NAME=START:STOP:STEP or NAME=V1,V2,...") from None
+            if not np.all(np.isfinite(values)):     # START + k STEP overflows on the way to STOP
+                values = 2.0 * (0.5 * start + 0.5 * step * np.arange(n))
+    else:
+        items = spec.split(",")
+        if len(items) > MAX_POINTS:
+            raise bad(f"{len(items)} values, at most {MAX_POINTS}")
+        values = np.array([number(p, "a value") for p in items])
     if not np.all(np.isfinite(values)):
-        raise PhugoidError(f"bad range '{text}': values must be finite")
+        raise bad("a value is not a finite number")
     return name, values
 
 
@@ -226,7 +259,7 @@ class StudyPoint:
 
 @dataclass(frozen=True)
 class StudyResult:
-    """A one- or two-parameter study, laid out like seed 000's fighter tables.
+    """A one- or two-parameter study, laid out like Stengel (2012)'s fighter tables.
 
     Attributes
     ----------

@@ -6,7 +6,9 @@ naming the file, the condition and the key.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
+import re
 import tomllib
 from importlib import resources
 from pathlib import Path
@@ -14,10 +16,15 @@ from pathlib import Path
 import numpy as np
 
 from phugoid import units as U
-from phugoid.aircraft import Aircraft, FlightCondition, Geometry, MatrixData
+from phugoid.aircraft import Aircraft, FlightCondition, Geometry, MatrixData, rotate_inertia
 from phugoid.core.atmosphere import atmosphere
 from phugoid.errors import DataError, PhugoidError, UnknownAircraftError
 from phugoid.io import schema as S
+from phugoid.io.schema import INPUT_KIND as _INPUT_KIND, MAX_NONDIM, MAX_PER_MASS, RANGES, STATE_KIND as _STATE_KIND
+from phugoid.io.schema import angle as _angle, check_keys as _check_keys, close_match as _close_match
+from phugoid.io.schema import complete_states as _complete, in_range as _in_range, matrix as _matrix
+from phugoid.io.schema import matrix_to_si as _to_si, number as _number, short as _short, show as _show
+from phugoid.io.schema import strings as _strings, table as _table, text as _text, unit_factors as _units
 from phugoid.io.controls import parse_controls
 
 BUILTIN_PACKAGE = "phugoid.data.aircraft"
@@ -50,87 +57,75 @@ def load_aircraft(name_or_path) -> Aircraft:
     """
     text = str(name_or_path)
     p = Path(text)
-    if text in builtin_names():
-        p = builtin_path(text)
-    elif not p.exists():
-        raise UnknownAircraftError(
-            f"no built-in aircraft or file named '{text}'; built-in aircraft: "
-            f"{', '.join(builtin_names())} (or give a path to a .toml file)")
-    if p.is_dir():
-        raise UnknownAircraftError(f"'{text}' is a directory; expected an aircraft .toml file")
     try:
-        raw = tomllib.loads(p.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as exc:
-        raise DataError(f"not valid TOML: {exc}", source=str(p)) from None
+        if text in builtin_names():
+            p = builtin_path(text)
+        elif not p.exists():
+            raise UnknownAircraftError(
+                f"no built-in aircraft or file named '{_show(text)}'; built-in aircraft: "
+                f"{', '.join(builtin_names())} (or give a path to a .toml file)")
+        if p.is_dir():
+            raise UnknownAircraftError(f"'{_show(text)}' is a directory; expected an aircraft .toml file")
+        data = p.read_text(encoding="utf-8-sig")  # (a byte-order mark, as some editors write, is fine)
     except UnicodeDecodeError:
-        raise DataError("not a text (UTF-8) file", source=str(p)) from None
-    return parse_aircraft(raw, source=str(p))
+        raise DataError("not a text (UTF-8) file; expected an aircraft .toml file", source=_show(p)) from None
+    except (OSError, ValueError) as exc:  # name too long, permission denied, NUL in the name ...
+        why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        raise UnknownAircraftError(f"cannot read '{_show(text)}': {why}") from None
+    return parse_aircraft(_parse_toml(data, source=_show(p)), source=_show(p))
 
 
-# ---------------------------------------------------------------------------
-def _check_keys(table: dict, allowed: dict, *, source, condition=None, where=""):
-    for key in table:
-        if key not in allowed:
-            if key.endswith("_deg") and key[:-4] in allowed and allowed[key[:-4]][0] == "angle":
-                continue
-            if key.endswith("_per_deg") and key[:-8] in allowed:
-                continue
-            close = _close_match(key, allowed)
+def _parse_toml(data: str, *, source: str) -> dict:
+    """``tomllib.loads(data)``; every failure is a one-line DataError naming the file and line."""
+    try:
+        return tomllib.loads(data)
+    except tomllib.TOMLDecodeError as exc:
+        raise DataError(f"not valid TOML: {_show(exc)}", source=source) from None
+    except (RecursionError, ValueError) as exc:  # nested beyond the parser's depth; an int of > 4300 digits
+        deep = isinstance(exc, RecursionError)
+        m = re.search(r"(?:[\[{][^\[\]{}\n]*){100}" if deep else r"\d{4300,}", data)
+        header, key, line = _statement_at(data, m.start() if m else 0)
+        what = ("is nested too deeply (arrays or inline tables); expected a number, text, list or table" if deep
+                else "is an integer with too many digits; expected a number within float range (|x| < 1.8e308)")
+        where = (f"the value of '{key}'" if key else "a value") + (f" in [{header}]" if header else "")
+        raise DataError(f"not valid TOML: {where} (line {line}) {what}", source=source,
+                        condition=_condition_of(header), key=key) from None
+
+
+def _statement_at(data: str, pos: int):
+    """``(table header, key, line)`` of the statement that position ``pos`` of a TOML text is in."""
+    head = data[:pos]
+    headers = list(re.finditer(r"(?m)^[ \t]*\[\[?[ \t]*([^\]\[,=#\n]+?)[ \t]*\]\]?[ \t]*(?:#.*)?$", head))
+    keys = list(re.finditer(r"(?m)^[ \t]*(\"[^\"\n]*\"|'[^'\n]*'|[A-Za-z0-9_.-]+)[ \t]*=", head))
+    after = headers[-1].end() if headers else -1
+    header = _show(headers[-1].group(1)) if headers else None
+    key = _show(keys[-1].group(1).strip("\"'")) if keys and keys[-1].start() > after else None
+    return header, key, head.count("\n") + 1
+
+
+def _condition_of(header):
+    parts = [p.strip().strip("\"'") for p in (header or "").split(".")]
+    return parts[1] if len(parts) > 1 and parts[0] == "conditions" else None
+
+
+def _assumed(value, *, source, condition=None) -> dict:
+    """An ``assumed`` table: mode name -> what its numbers rest on that the source does not give."""
+    if value is None:
+        return {}
+    out = {}
+    for mode, text in _table(value, source=source, condition=condition, key="assumed").items():
+        key = f"assumed.{_show(mode)}"
+        if mode not in S.ASSUMED_MODES:
+            close = _close_match(mode, S.ASSUMED_MODES)
             hint = f"; did you mean '{close}'?" if close else ""
-            raise DataError(f"unknown key{(' in [' + where + ']') if where else ''}{hint} "
-                            f"(allowed: see docs/aircraft-format.md)", source=source,
+            raise DataError(f"unknown mode{hint} (expected one of {', '.join(S.ASSUMED_MODES)})",
+                            source=source, condition=condition, key=key)
+        text = " ".join(_text(text, source=source, condition=condition, key=key).split())
+        if not text:
+            raise DataError("expected a text saying what is assumed", source=source,
                             condition=condition, key=key)
-
-
-def _close_match(key, allowed):
-    import difflib
-    m = difflib.get_close_matches(key, list(allowed), n=1, cutoff=0.6)
-    if not m:
-        low = {k.lower(): k for k in allowed}
-        if key.lower() in low:
-            return low[key.lower()]
-    return m[0] if m else None
-
-
-def _number(value, *, source, condition, key, positive=False, nonzero=False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise DataError(f"expected a number, got {value!r}", source=source, condition=condition, key=key)
-    v = float(value)
-    if not math.isfinite(v):
-        raise DataError(f"expected a finite number, got {value!r}", source=source, condition=condition, key=key)
-    if positive and v <= 0:
-        raise DataError(f"expected a positive number, got {value!r}", source=source, condition=condition, key=key)
-    if nonzero and v == 0:
-        raise DataError("expected a non-zero number", source=source, condition=condition, key=key)
-    return v
-
-
-def _text(value, *, source, condition, key, choices=None) -> str:
-    if not isinstance(value, str):
-        raise DataError(f"expected a string, got {value!r}", source=source, condition=condition, key=key)
-    if choices is not None and value not in choices:
-        raise DataError(f"expected one of {', '.join(map(repr, choices))}, got {value!r}",
-                        source=source, condition=condition, key=key)
-    return value
-
-
-def _table(value, *, source, condition=None, key):
-    if not isinstance(value, dict):
-        raise DataError("expected a table", source=source, condition=condition, key=key)
-    return value
-
-
-def _angle(tbl, key, *, source, condition, default=None):
-    """Angle from ``key`` [rad] or ``key_deg`` [deg]; both given is an error."""
-    has_r, has_d = key in tbl, f"{key}_deg" in tbl
-    if has_r and has_d:
-        raise DataError(f"give '{key}' [rad] or '{key}_deg' [deg], not both", source=source,
-                        condition=condition, key=key)
-    if has_d:
-        return _number(tbl[f"{key}_deg"], source=source, condition=condition, key=f"{key}_deg") * U.DEG
-    if has_r:
-        return _number(tbl[key], source=source, condition=condition, key=key)
-    return default
+        out[mode] = text
+    return out
 
 
 def parse_aircraft(raw: dict, *, source: str = "<data>") -> Aircraft:
@@ -143,9 +138,12 @@ def parse_aircraft(raw: dict, *, source: str = "<data>") -> Aircraft:
         raise DataError("expected a table of named conditions, [conditions.NAME]", source=source, key="conditions")
     name = _text(raw["name"], source=source, condition=None, key="name")
     system = raw["units"]
-    if system not in U.UNIT_SYSTEMS:
-        raise DataError(f"unknown unit system {system!r}; expected 'SI' or 'imperial'",
+    if not isinstance(system, str) or system not in U.UNIT_SYSTEMS:
+        raise DataError(f"unknown unit system {_short(system)}; expected 'SI' or 'imperial'",
                         source=source, key="units")
+    for key in ("title", "source", "notes"):
+        if key in raw:
+            _text(raw[key], source=source, condition=None, key=key)
     atmos = _text(raw.get("atmosphere", "us1976"), source=source, condition=None, key="atmosphere",
                   choices=("us1976", "ardc1959"))
     geo_raw = _table(raw.get("geometry", {}), source=source, key="geometry")
@@ -161,14 +159,22 @@ def parse_aircraft(raw: dict, *, source: str = "<data>") -> Aircraft:
             continue
         v = _number(geo_raw[key], source=source, condition=None, key=key, positive=(dim != "none"))
         geo[key] = U.to_si(v, dim, system)
+        if key in RANGES:
+            _in_range(geo[key], key, system=system, source=source)
     geometry = Geometry(**{"S": float("nan"), "c": float("nan"), "b": float("nan"), **geo})
     conds_raw = _table(raw["conditions"], source=source, key="conditions")
     if not conds_raw:
         raise DataError("no flight conditions; add a [conditions.NAME] table", source=source, key="conditions")
+    assumed = _assumed(raw.get("assumed"), source=source)
     conditions = []
     for cname, craw in conds_raw.items():
+        if not cname.strip() or _show(cname) != cname:
+            raise DataError("expected a condition name on one line, not empty", source=source,
+                            key=f"conditions.{_show(cname)}")
         craw = _table(craw, source=source, condition=cname, key=f"conditions.{cname}")
-        conditions.append(_parse_condition(cname, craw, geometry, system, atmos, source))
+        cond = _parse_condition(cname, craw, geometry, system, atmos, source)
+        conditions.append(dataclasses.replace(cond, assumed={**assumed, **cond.assumed})
+                          if assumed else cond)
     cls = raw.get("aircraft_class")
     if cls is not None:
         cls = _text(cls, source=source, condition=None, key="aircraft_class",
@@ -184,8 +190,13 @@ def parse_aircraft(raw: dict, *, source: str = "<data>") -> Aircraft:
 
 
 def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCondition:
-    kw = dict(source=source, condition=cname)
-    _check_keys(craw, S.CONDITION, **kw)
+    kw = dict(source=source, condition=_show(cname))
+    needs = (("V", "V_kt", "mach"), ("mass", "weight"), ("alpha", "alpha_deg")) \
+        if "nondimensional" in craw or "dimensional" in craw else ()
+    _check_keys(craw, S.CONDITION, needs=needs, **kw)
+    for key in ("title", "source", "notes"):
+        if key in craw:
+            _text(craw[key], key=key, **kw)
     forms = [f for f in ("nondimensional", "dimensional", "matrix") if f in craw]
     if not forms:
         raise DataError("no derivatives: give a [nondimensional], [dimensional] or [matrix] table",
@@ -197,7 +208,11 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
     def num(key, dim, **opt):
         if key not in craw:
             return None
-        return U.to_si(_number(craw[key], key=key, **kw, **opt), dim, system)
+        v = U.to_si(_number(craw[key], key=key, **kw, **opt), dim, system)
+        if not math.isfinite(v):
+            raise DataError(f"expected a number within float range in SI units, got {craw[key]!r} {system}",
+                            key=key, **kw)
+        return _in_range(v, key, system=system, **kw) if key in RANGES else v
 
     g = num("g", "accel", positive=True) or U.G0
     altitude = num("altitude", "length")
@@ -206,7 +221,8 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
     if "V_kt" in craw:
         if V is not None:
             raise DataError("give 'V' or 'V_kt', not both", key="V_kt", **kw)
-        V = _number(craw["V_kt"], key="V_kt", positive=True, **kw) * U.KT
+        V = _in_range(_number(craw["V_kt"], key="V_kt", positive=True, **kw) * U.KT, "V", system=system,
+                      key="V_kt", why=" (from 'V_kt')", **kw)
     mach = num("mach", "none", positive=True)
     qbar = num("qbar", "pressure", positive=True)
     a = float("nan")
@@ -221,7 +237,8 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
     if V is None and mach is not None:
         if altitude is None:
             raise DataError("'mach' needs 'altitude' (or give 'V')", key="mach", **kw)
-        V = mach * a
+        V = _in_range(mach * a, "V", system=system, key="mach",
+                      why=f" (from 'mach' and the speed of sound at this altitude, a = {a:.4g} m/s)", **kw)
     if V is not None and mach is None and math.isfinite(a):
         mach = V / a
     if V is not None and mach is not None and math.isfinite(a):
@@ -229,7 +246,8 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
             raise DataError(f"'V' ({V:.4g} m/s) and 'mach' ({mach}) disagree by more than 2 % at this "
                             f"altitude (a = {a:.4g} m/s); fix one of them", key="V", **kw)
     if V is None and qbar is not None and rho is not None:
-        V = math.sqrt(2 * qbar / rho)
+        V = _in_range(math.sqrt(2 * qbar / rho), "V", system=system, key="qbar",
+                      why=" (from 'qbar' and the density: V = sqrt(2 qbar/rho))", **kw)
     if qbar is None and V is not None and rho is not None:
         qbar = 0.5 * rho * V ** 2
     elif qbar is not None and V is not None and rho is not None:
@@ -238,14 +256,15 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
             raise DataError(f"'qbar' disagrees with rho V^2/2 = {q2 / U.factor('pressure', system):.4g} "
                             f"by more than 2 %; check 'qbar', 'V' and 'altitude'", key="qbar", **kw)
     if rho is None and qbar is not None and V is not None:
-        rho = 2 * qbar / V ** 2
+        rho = _in_range(2 * qbar / V ** 2, "rho", system=system, key="qbar",
+                        why=" (from 'qbar' and 'V': rho = 2 qbar/V^2)", **kw)
 
     mass = num("mass", "mass", positive=True)
     weight = num("weight", "force", positive=True)
     if mass is not None and weight is not None:
         raise DataError("give 'weight' or 'mass', not both", key="weight", **kw)
     if weight is not None:
-        mass = weight / g
+        mass = _in_range(weight / g, "mass", system=system, key="weight", why=" (from 'weight'/g)", **kw)
     alpha0 = _angle(craw, "alpha", **kw)
     gamma0 = _angle(craw, "gamma", default=0.0, **kw)
     inertia_axes = _text(craw.get("inertia_axes", "body"), key="inertia_axes", choices=("body", "stability"), **kw)
@@ -253,11 +272,18 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
     for k in ("Ix", "Iy", "Iz", "Ixz"):
         v = num(k, "inertia", positive=(k != "Ixz"))
         inert[k] = v
+    if None not in (inert["Ix"], inert["Iz"], inert["Ixz"]):
+        most = math.sqrt(inert["Ix"] * inert["Iz"])
+        if not abs(inert["Ixz"]) < most:
+            f, unit = U.factor("inertia", system), U.label("inertia", system)
+            raise DataError(f"expected |Ixz| < sqrt(Ix Iz) = {most / f:.4g} {unit} (the inertia matrix must be "
+                            f"positive definite: Ixz^2 < Ix Iz), got {inert['Ixz'] / f:.4g} {unit}",
+                            key="Ixz", **kw)
     cat = craw.get("category")
     if cat is not None:
         cat = _text(cat, key="category", choices=("A", "B", "C"), **kw)
     base = dict(name=cname, form=form, title=str(craw.get("title", "")), source=str(craw.get("source", "")),
-                category=cat,
+                category=cat, assumed=_assumed(craw.get("assumed"), **kw),
                 notes=str(craw.get("notes", "")), g=g, inertia_axes=inertia_axes)
     for k, v in (("altitude", altitude), ("V", V), ("mach", mach), ("qbar", qbar), ("rho", rho),
                  ("mass", mass)):
@@ -274,6 +300,8 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
         if alpha0 is not None:
             base["alpha0"] = alpha0
         mats = _parse_matrices(_table(craw["matrix"], key="matrix", **kw), kw)
+        if not mats:
+            raise DataError("no matrices: expected [matrix.longitudinal] or [matrix.lateral]", key="matrix", **kw)
         return FlightCondition(**base, matrices=mats, axes_available=tuple(mats))
 
     # forms a and b need the flight condition in full
@@ -290,7 +318,10 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
         derivs, axes = _parse_nondim(_table(craw["nondimensional"], key="nondimensional", **kw), kw, mach)
     else:
         derivs, axes = _parse_dim(_table(craw["dimensional"], key="dimensional", **kw), kw, system,
-                                  mass, inert)
+                                  mass, inert, inertia_axes=inertia_axes, alpha0=alpha0)
+    if not axes:
+        raise DataError(f"no derivatives in [{form}]: expected the longitudinal or the lateral ones "
+                        "(see docs/aircraft-format.md)", key=form, **kw)
     need = {"longitudinal": ("Iy",), "lateral": ("Ix", "Iz")}
     for ax in axes:
         for k in need[ax]:
@@ -311,14 +342,22 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
 def _parse_coefficients(craw, kw, form, axes, W, qbar, S_ref, gamma0):
     craw = _table(craw, key="coefficients", **kw)
     _check_keys(craw, S.COEFFICIENTS, where="coefficients", **kw)
-    c = {k: _number(v, key=k, **kw) for k, v in craw.items()}
+    c = {k: _number(v, key=k, limit=MAX_NONDIM, **kw) for k, v in craw.items()}
+
+    def derived(key, value, formula):
+        if math.isfinite(value) and abs(value) <= MAX_NONDIM:
+            return value
+        raise DataError(f"the default {key} = {formula} = {value:.4g} is not between -{MAX_NONDIM:g} and "
+                        f"{MAX_NONDIM:g}: check 'V' (or 'mach'), 'qbar', 'mass' (or 'weight') and 'S', "
+                        f"or give '{key}'", key=key, **kw)
+
     if "CL" not in c:
-        c["CL"] = W * math.cos(gamma0) / (qbar * S_ref)
+        c["CL"] = derived("CL", W * math.cos(gamma0) / (qbar * S_ref), "W cos(gamma)/(qbar S)")
     if form == "nondimensional" and "longitudinal" in axes and "CD" not in c:
         raise DataError("missing required key in [coefficients] (trim drag coefficient C_D1)", key="CD", **kw)
     c.setdefault("CD", float("nan"))
     if "CTx" not in c and math.isfinite(c["CD"]):
-        c["CTx"] = c["CD"] + W * math.sin(gamma0) / (qbar * S_ref)
+        c["CTx"] = derived("CTx", c["CD"] + W * math.sin(gamma0) / (qbar * S_ref), "CD + W sin(gamma)/(qbar S)")
     c.setdefault("Cm", 0.0)
     c.setdefault("CmT", 0.0)
     return c
@@ -326,7 +365,8 @@ def _parse_coefficients(craw, kw, form, axes, W, qbar, S_ref, gamma0):
 
 def _parse_nondim(t, kw, mach):
     allowed = {**S.NONDIM_OPTIONS, **S.NONDIM_LON, **S.NONDIM_LAT}
-    _check_keys(t, allowed, where="nondimensional", **kw)
+    _check_keys(t, allowed, where="nondimensional", per_deg=S.per_deg_allowed, groups=(S.NONDIM_LON, S.NONDIM_LAT),
+                **kw)
     udef = _text(t.get("u_derivative", "roskam"), key="u_derivative", choices=("roskam", "half", "mach"), **kw)
     rates = _text(t.get("rates", "c/2V"), key="rates", choices=("c/2V", "c/V"), **kw)
     d = {}
@@ -334,9 +374,9 @@ def _parse_nondim(t, kw, mach):
         if key in S.NONDIM_OPTIONS:
             continue
         if key.endswith("_per_deg"):
-            name, v = key[:-8], _number(val, key=key, **kw) / U.DEG
+            name, v = key[:-8], _number(val, key=key, limit=MAX_NONDIM * U.DEG, **kw) / U.DEG
         else:
-            name, v = key, _number(val, key=key, **kw)
+            name, v = key, _number(val, key=key, limit=MAX_NONDIM, **kw)
         if name in d:
             raise DataError(f"'{name}' given twice (per rad and per deg)", key=key, **kw)
         d[name] = v
@@ -362,11 +402,22 @@ def _parse_nondim(t, kw, mach):
     return d, axes
 
 
-def _parse_dim(t, kw, system, mass, inert):
+def _inertias_in(axes, inert, inertia_axes, alpha0):
+    """The inertias ``inert`` (given in ``inertia_axes``) in the axes ``axes`` of the derivatives [kg m^2]."""
+    if axes == inertia_axes or None in (inert["Ix"], inert["Iz"], inert["Ixz"]):
+        return inert
+    eps = alpha0 if inertia_axes == "body" else -alpha0     # body -> stability: turn by alpha0
+    ix, iz, ixz = rotate_inertia(inert["Ix"], inert["Iz"], inert["Ixz"], eps)
+    return {**inert, "Ix": ix, "Iz": iz, "Ixz": ixz}
+
+
+def _parse_dim(t, kw, system, mass, inert, *, inertia_axes="body", alpha0=0.0):
     allowed = {**S.DIM_OPTIONS, **S.DIM_LON, **S.DIM_LAT}
-    _check_keys(t, allowed, where="dimensional", **kw)
+    _check_keys(t, allowed, where="dimensional", groups=(S.DIM_LON, S.DIM_LAT), **kw)
     daxes = _text(t.get("axes", "stability"), key="axes", choices=("stability", "body"), **kw)
     per = _text(t.get("per_unit", "absolute"), key="per_unit", choices=("absolute", "mass"), **kw)
+    # per-unit-inertia moments (L/I_x, N/I_z) are per the inertias of the derivatives' own axes
+    inert = _inertias_in(daxes, inert, inertia_axes, alpha0)
     L, F = U.factor("length", system), U.factor("force", system)
     d = {}
     for key, val in t.items():
@@ -388,6 +439,12 @@ def _parse_dim(t, kw, system, mass, inert):
                 if inert[axis_I] is None:
                     raise DataError(f"per_unit = 'mass' needs '{axis_I}' to scale {key}", key=axis_I, **kw)
                 v *= inert[axis_I]
+        who = "m" if kind == "force" else {"L": "Ix", "M": "Iy", "N": "Iz"}[key[0]]
+        scale = mass if kind == "force" else inert[who]
+        if scale is not None and not abs(v) / scale <= MAX_PER_MASS:
+            by = "'mass' (or 'weight')" if kind == "force" else f"'{who}'"
+            raise DataError(f"expected {key}/{who} between -{MAX_PER_MASS:g} and {MAX_PER_MASS:g} (SI units), "
+                            f"got {v / scale:.4g}: check '{key}' and {by}", key=key, **kw)
         d[key] = v
     axes = {}
     for ax, table in (("longitudinal", S.DIM_LON), ("lateral", S.DIM_LAT)):
@@ -404,69 +461,52 @@ def _parse_matrices(t, kw):
     out = {}
     for ax, m in t.items():
         if ax not in ("longitudinal", "lateral"):
-            raise DataError("expected [matrix.longitudinal] or [matrix.lateral]", key=f"matrix.{ax}", **kw)
+            raise DataError("expected [matrix.longitudinal] or [matrix.lateral]", key=f"matrix.{_show(ax)}", **kw)
         m = _table(m, key=f"matrix.{ax}", **kw)
         _check_keys(m, S.MATRIX, where=f"matrix.{ax}", **kw)
         for k in ("A", "states", "state_units"):
             if k not in m:
                 raise DataError(f"missing required key in [matrix.{ax}]", key=k, **kw)
-        n = len(m["states"])
-        try:
-            A = np.array(m["A"], dtype=float)
-        except (TypeError, ValueError):
-            raise DataError(f"expected a {n}x{n} array of numbers (one row and column per state)",
-                            key="A", **kw) from None
-        if A.shape != (n, n):
-            raise DataError(f"expected a {n}x{n} array (one row and column per state), got shape {A.shape}",
-                            key="A", **kw)
-        if not np.all(np.isfinite(A)):
-            raise DataError("expected finite numbers (no NaN or inf)", key="A", **kw)
-        inputs = tuple(m.get("inputs", ()))
-        if "B" in m:
-            try:
-                B = np.array(m["B"], dtype=float).reshape(n, -1) if m["B"] else np.zeros((n, 0))
-            except (TypeError, ValueError):
-                raise DataError(f"expected a {n}x{len(inputs)} array of numbers", key="B", **kw) from None
-            if B.shape != (n, len(inputs)):
-                raise DataError(f"expected a {n}x{len(inputs)} array (one column per input), got shape {B.shape}",
-                                key="B", **kw)
-            if not np.all(np.isfinite(B)):
-                raise DataError("expected finite numbers (no NaN or inf)", key="B", **kw)
-        else:
-            if inputs:
-                raise DataError("'inputs' given without 'B'", key="B", **kw)
-            B = np.zeros((n, 0))
         allowed_states = S.LON_STATES if ax == "longitudinal" else S.LAT_STATES
-        for s in m["states"]:
+        states = _strings(m, "states", f"{ax} state names", kw)
+        for s in states:
             if s not in allowed_states:
-                raise DataError(f"unknown {ax} state {s!r}; expected one of {', '.join(allowed_states)}",
+                raise DataError(f"unknown {ax} state {_short(s)}; expected one of {', '.join(allowed_states)}",
                                 key="states", **kw)
-        su = list(m["state_units"])
+        twice = sorted({s for s in states if states.count(s) > 1})
+        if twice:
+            raise DataError(f"state {', '.join(twice)} listed more than once", key="states", **kw)
+        _complete(ax, states, kw)
+        n = len(states)
+        su = _strings(m, "state_units", "units, one per state", kw)
         if len(su) != n:
-            raise DataError(f"expected {n} units, one per state", key="state_units", **kw)
-        D = []
-        for u in su:
-            if u not in U.STATE_UNITS:
-                raise DataError(f"unknown unit {u!r}; expected one of {', '.join(U.STATE_UNITS)}",
-                                key="state_units", **kw)
-            D.append(U.STATE_UNITS[u][0])
-        iu = list(m.get("input_units", ["rad"] * len(inputs)))
-        if len(iu) != len(inputs):
-            raise DataError(f"expected {len(inputs)} input units", key="input_units", **kw)
-        E = []
-        for u in iu:
-            if u not in ("rad", "deg", "-", "1"):
-                raise DataError(f"unknown input unit {u!r}; expected rad, deg or -", key="input_units", **kw)
-            E.append(U.STATE_UNITS[u][0])
-        known_inputs = [n_ for n_, _ in S.CONTROLS.values()]
+            raise DataError(f"expected {n} units, one per state, got {len(su)}", key="state_units", **kw)
+        D = _units(states, su, _STATE_KIND, "state_units", kw)
+        inputs = _strings(m, "inputs", "input names", kw) if "inputs" in m else []
+        known_inputs = [n_ for n_, ax_ in S.CONTROLS.values() if ax_ == ax]
         for i in inputs:
             if i not in known_inputs:
-                raise DataError(f"unknown input {i!r}; expected one of {', '.join(known_inputs)}",
+                raise DataError(f"unknown {ax} input {_short(i)}; expected one of {', '.join(known_inputs)}",
                                 key="inputs", **kw)
-        D, E = np.array(D), np.array(E)
-        A_si = (D[:, None] * A) / D[None, :]
-        B_si = (D[:, None] * B) / E[None, :] if B.size else B
-        out[ax] = MatrixData(A=A_si, B=B_si, states=tuple(m["states"]),
-                             state_units=tuple(U.STATE_UNITS[u][1] for u in su), inputs=inputs,
+        twice = sorted({i for i in inputs if inputs.count(i) > 1})
+        if twice:
+            raise DataError(f"input {', '.join(twice)} listed more than once", key="inputs", **kw)
+        if "input_units" in m:
+            iu = _strings(m, "input_units", "units, one per input", kw)
+        else:
+            iu = ["-" if _INPUT_KIND[i] == "dimensionless" else "rad" for i in inputs]
+        if len(iu) != len(inputs):
+            raise DataError(f"expected {len(inputs)} input units, one per input, got {len(iu)}",
+                            key="input_units", **kw)
+        E = _units(inputs, iu, _INPUT_KIND, "input_units", kw)
+        A = _matrix(m["A"], n, n, "A", kw, what="one row and one column per state")
+        if "B" in m:
+            B = _matrix(m["B"], n, len(inputs), "B", kw, what="one row per state, one column per input")
+        elif inputs:
+            raise DataError("'inputs' given without 'B'", key="B", **kw)
+        else:
+            B = np.zeros((n, 0))
+        out[ax] = MatrixData(A=_to_si(A, D, D, "A", kw), B=_to_si(B, D, E, "B", kw), states=tuple(states),
+                             state_units=tuple(U.STATE_UNITS[u][1] for u in su), inputs=tuple(inputs),
                              input_units=tuple(U.STATE_UNITS[u][1] for u in iu))
     return out

@@ -17,13 +17,13 @@ body), and builds every elastic derivative from its components::
 
 Here a derivative is split into parts by component (``MT``, ``HT``, ``VT``
 or ``rigid``, the last never corrected); each part is multiplied by the
-ratio the report assigns to it (:data:`COMPONENT_RATIO`).  Because every
+ratio the report assigns to it (:data:`phugoid.surfaces.COMPONENT_RATIO`).  Because every
 tail term is linear in the tail lift-curve slope, scaling the tail part of
 C_L_alpha, C_m_alpha, C_L_q, C_m_q, C_L_alphadot and C_m_alphadot by the
 horizontal tail's C_L_alpha ratio *is* the report's construction of the
 complete-model derivatives.  Parts not given explicitly are the remainder
 (complete value minus the given parts), assigned to the component in
-:data:`REST_COMPONENT`.  u-derivatives, drag, hinge moments and trim are not
+:data:`phugoid.surfaces.REST_COMPONENT`.  u-derivatives, drag, hinge moments and trim are not
 changed (the report: drag polar unaffected; hinge moments rigid).
 
 The data live in the aircraft file's ``[controls.aeroelastic]`` table
@@ -38,8 +38,7 @@ from typing import Mapping
 
 from phugoid.aircraft import Aircraft, FlightCondition
 from phugoid.errors import DataError, ModelError
-from phugoid.surfaces import (COMPONENT_RATIO, COMPONENTS, PART_KEYS, RATIO_NAMES,  # noqa: F401
-                               REST_COMPONENT, AeroelasticData, ElasticRatios)
+from phugoid.surfaces import COMPONENT_RATIO, PART_KEYS, REST_COMPONENT, AeroelasticData
 
 def correct_derivatives(derivatives: Mapping, ratios: Mapping, parts: Mapping | None = None, *,
                         inverse: bool = False) -> dict:
@@ -51,7 +50,7 @@ def correct_derivatives(derivatives: Mapping, ratios: Mapping, parts: Mapping | 
         Nondimensional derivatives (per rad; rates per c/2V).
     ratios : mapping
         Ratio name -> elastic/rigid ratio at the flight condition
-        (:meth:`ElasticRatios.at`).
+        (:meth:`phugoid.surfaces.ElasticRatios.at`).
     parts : mapping, optional
         ``"<derivative>_<component>"`` -> part of that derivative, same state
         as ``derivatives``.

@@ -18,15 +18,15 @@ Methods (``mode`` / ``method``):
 ==============  ===============  ============================================================
 mode            method           what it is
 ==============  ===============  ============================================================
-short_period    ``stengel``      (q, alpha) block of the hybrid (V, gamma, q, alpha) matrix (seed 000)
+short_period    ``stengel``      (q, alpha) block of the hybrid (V, gamma, q, alpha) matrix (Stengel (2012))
 short_period    ``napolitano``   (alpha, q) block of the (u, alpha, q, theta) matrix = Napolitano's
-                                 2x2 determinant with Z_alphadot, M_alphadot and Z_q (seed 003 2.3.1)
+                                 2x2 determinant with Z_alphadot, M_alphadot and Z_q (Gehlot et al. (2019) 2.3.1)
 short_period    ``literal``      omega_n = sqrt(-M_alpha - M_q L_alpha/V), zeta = (L_alpha/V - M_q)/(2 omega_n)
 short_period    ``nelson``       Nelson's form: the literal one plus M_alphadot in the damping
-                                 (Z_alphadot = Z_q = 0); the form behind seed 003 Table 4.2
-phugoid         ``stengel``      (V, gamma) block of the hybrid matrix (seed 000)
+                                 (Z_alphadot = Z_q = 0); the form behind Gehlot et al. (2019) Table 4.2
+phugoid         ``stengel``      (V, gamma) block of the hybrid matrix (Stengel (2012))
 phugoid         ``napolitano``   (u, theta) system with alpha = 0 and the pitching-moment
-                                 equation dropped (seed 003 2.3.2)
+                                 equation dropped (Gehlot et al. (2019) 2.3.2)
 phugoid         ``literal``      omega_n = sqrt(g L_V / V), zeta = D_V/(2 omega_n)
 phugoid         ``lanchester``   omega_n = sqrt(2) g/V, zeta = 1/(sqrt(2) L/D)
 roll            ``literal``      lambda = L'_p (tau = -1/L'_p), primed for I_xz
@@ -44,7 +44,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.aircraft import Aircraft, FlightCondition, names_the_aircraft
 from phugoid.core import approx as CA
 from phugoid.errors import ModelError
 from phugoid.linear.model import LinearModel
@@ -58,18 +58,18 @@ __all__ = ["Approximation", "ApproximationTable", "approximations", "approximati
 
 #: (mode, method) -> (order, description, source)
 METHODS = {
-    ("short_period", "stengel"): (2, "(q, alpha) block of the hybrid model", "Stengel, seed 000"),
+    ("short_period", "stengel"): (2, "(q, alpha) block of the hybrid model", "Stengel, Stengel (2012)"),
     ("short_period", "napolitano"): (2, "(alpha, q) 2x2 with Z_alphadot, M_alphadot, Z_q",
-                                     "Napolitano (2012) ch. 4; seed 003 section 2.3.1"),
+                                     "Napolitano (2012) ch. 4; Gehlot et al. (2019) section 2.3.1"),
     ("short_period", "literal"): (2, "sqrt(-M_alpha - M_q L_alpha/V), (L_alpha/V - M_q)/(2 wn)",
-                                  "Stengel, seed 000"),
+                                  "Stengel, Stengel (2012)"),
     ("short_period", "nelson"): (2, "literal form plus M_alphadot (Z_alphadot = Z_q = 0)",
-                                 "Nelson (1998) section 4.4; seed 003 Table 4.2"),
-    ("phugoid", "stengel"): (2, "(V, gamma) block of the hybrid model", "Stengel, seed 000"),
+                                 "Nelson (1998) section 4.4; Gehlot et al. (2019) Table 4.2"),
+    ("phugoid", "stengel"): (2, "(V, gamma) block of the hybrid model", "Stengel, Stengel (2012)"),
     ("phugoid", "napolitano"): (2, "(u, theta) with alpha = 0, pitching moment dropped",
-                                "Napolitano (2012) ch. 4; seed 003 section 2.3.2"),
-    ("phugoid", "literal"): (2, "sqrt(g L_V/V), D_V/(2 wn)", "Stengel, seed 000"),
-    ("phugoid", "lanchester"): (2, "sqrt(2) g/V, 1/(sqrt(2) L/D)", "Lanchester (1908); seed 000"),
+                                "Napolitano (2012) ch. 4; Gehlot et al. (2019) section 2.3.2"),
+    ("phugoid", "literal"): (2, "sqrt(g L_V/V), D_V/(2 wn)", "Stengel, Stengel (2012)"),
+    ("phugoid", "lanchester"): (2, "sqrt(2) g/V, 1/(sqrt(2) L/D)", "Lanchester (1908); Stengel (2012)"),
     ("roll", "literal"): (1, "lambda = L'_p", "Etkin & Reid (1996) ch. 6; Cook ch. 7"),
     ("spiral", "residual"): (1, "beta, p, r residualised", "Cook ch. 7 (reduced-order spiral)"),
     ("spiral", "ratio"): (1, "lambda = -E/D", "Etkin & Reid (1996) ch. 6"),
@@ -164,7 +164,7 @@ class Approximation:
 
 @dataclass(frozen=True)
 class ApproximationTable:
-    """Exact modes and their approximations, laid out like seed 003 Tables 4.1-4.3."""
+    """Exact modes and their approximations, laid out like Gehlot et al. (2019) Tables 4.1-4.3."""
 
     name: str
     axes: str
@@ -231,7 +231,7 @@ def napolitano_derivatives(aircraft: Aircraft, condition) -> dict | None:
 
     Notes
     -----
-    X_alpha = X_w V / m etc. (Roskam Part I Table 5.1; seed 003 Table 1.1).
+    X_alpha = X_w V / m etc. (Roskam Part I Table 5.1; Gehlot et al. (2019) Table 1.1).
     For form-a data the thrust terms X_Tu = qS (C_Tx_u + 2 C_Tx1)/(m V),
     M_Tu = qSc (C_mT_u + 2 C_mT1)/(I_y V) and M_Talpha = qSc C_mT_alpha/I_y are
     reported separately, as the seed-003 script does; otherwise XTu = MTu =
@@ -321,6 +321,25 @@ def _real(mode, method, exact, lam, note=""):
                          tau_s=res.tau_s, result=res, exact=exact, order=METHODS[(mode, method)][0], note=note)
 
 
+def _undefined(mode, method, exact, why):
+    return Approximation(mode=mode, method=method, eigenvalues=(), wn=None, zeta=None, tau_s=None, result=None,
+                         exact=exact, order=METHODS[(mode, method)][0], note=f"not defined here: {why}")
+
+
+def _safe(mode, method, exact, build):
+    """``build()`` (an Approximation), or one marked "not defined here" when its formula has no finite
+    value at this condition (a zero lift coefficient in a phugoid formula, a singular eliminated block)."""
+    try:
+        with np.errstate(all="ignore"):
+            a = build()
+    except (np.linalg.LinAlgError, ZeroDivisionError, OverflowError, ValueError) as exc:
+        return _undefined(mode, method, exact, f"{type(exc).__name__}: {exc}")
+    vals = [complex(x) for x in a.eigenvalues]
+    if not vals or not all(math.isfinite(x.real) and math.isfinite(x.imag) for x in vals):
+        return _undefined(mode, method, exact, "its formula has no finite value at this condition")
+    return a
+
+
 # ---------------------------------------------------------------------------
 def _longitudinal(nap: LinearModel, hyb: LinearModel, nd: dict | None, *, LD=None) -> list:
     exact_t = find_modes(nap)
@@ -330,44 +349,43 @@ def _longitudinal(nap: LinearModel, hyb: LinearModel, nd: dict | None, *, LD=Non
     ni = {s: i for i, s in enumerate(nap.states)}
     F, A = hyb.A, nap.A
     # short period
-    out.append(_from_block("short_period", "stengel", sp, F, hyb.states, [si["q"], si["alpha"]]))
-    out.append(_from_block("short_period", "napolitano", sp, A, nap.states, [ni["alpha"], ni["q"]]))
+    out.append(_safe("short_period", "stengel", sp, lambda: _from_block(
+        "short_period", "stengel", sp, F, hyb.states, [si["q"], si["alpha"]])))
+    out.append(_safe("short_period", "napolitano", sp, lambda: _from_block(
+        "short_period", "napolitano", sp, A, nap.states, [ni["alpha"], ni["q"]])))
     if nd is not None:
         Ma, Mq, LaV = nd["Malpha"] + nd["MTalpha"], nd["Mq"], -nd["Zalpha"] / nd["V"]
         lit_note = ""
     else:
         Ma, Mq, LaV = F[si["q"], si["alpha"]], F[si["q"], si["q"]], -F[si["alpha"], si["alpha"]]
         lit_note = "M_alpha, M_q, L_alpha/V read from the hybrid state matrix"
-    out.append(_second_order("short_period", "literal", sp, *CA.short_period_literal(Ma, Mq, LaV), note=lit_note))
+    out.append(_safe("short_period", "literal", sp, lambda: _second_order(
+        "short_period", "literal", sp, *CA.short_period_literal(Ma, Mq, LaV), note=lit_note)))
     if nd is not None:
-        out.append(_second_order("short_period", "nelson", sp, *CA.short_period_nelson(
-            nd["Zalpha"], nd["Malpha"] + nd["MTalpha"], nd["Malphadot"], nd["Mq"], nd["V"])))
+        out.append(_safe("short_period", "nelson", sp, lambda: _second_order(
+            "short_period", "nelson", sp, *CA.short_period_nelson(
+                nd["Zalpha"], nd["Malpha"] + nd["MTalpha"], nd["Malphadot"], nd["Mq"], nd["V"]))))
     # phugoid
-    out.append(_from_block("phugoid", "stengel", ph, F, hyb.states, [si["V"], si["gamma"]]))
-    A2 = CA.reduce(A, keep=[ni["u"], ni["theta"]], eliminate=[ni["q"]], constraints=[ni["alpha"]])
-    out.append(_from_matrix2("phugoid", "napolitano", ph, A2, ("u", "theta")))
+    out.append(_safe("phugoid", "stengel", ph, lambda: _from_block(
+        "phugoid", "stengel", ph, F, hyb.states, [si["V"], si["gamma"]])))
+    out.append(_safe("phugoid", "napolitano", ph, lambda: _from_matrix2(
+        "phugoid", "napolitano", ph, CA.reduce(A, keep=[ni["u"], ni["theta"]], eliminate=[ni["q"]],
+                                               constraints=[ni["alpha"]]), ("u", "theta"))))
     if nd is not None:
         LVV, DV, g, lit_note = -nd["Zu"] / nd["V"], -(nd["Xu"] + nd["XTu"]), nd["g"], ""
     else:
         LVV, DV, g = F[si["gamma"], si["V"]], -F[si["V"], si["V"]], -F[si["V"], si["gamma"]]
         lit_note = "L_V/V, D_V and g cos(gamma) read from the hybrid state matrix"
-    out.append(_second_order("phugoid", "literal", ph, *CA.phugoid_literal(LVV, DV, g), note=lit_note))
+    out.append(_safe("phugoid", "literal", ph, lambda: _second_order(
+        "phugoid", "literal", ph, *CA.phugoid_literal(LVV, DV, g), note=lit_note)))
     if LD is not None and math.isfinite(nap.V0):
-        out.append(_second_order("phugoid", "lanchester", ph, *CA.phugoid_lanchester(nap.V0, nap.g, LD)))
+        out.append(_safe("phugoid", "lanchester", ph, lambda: _second_order(
+            "phugoid", "lanchester", ph, *CA.phugoid_lanchester(nap.V0, nap.g, LD))))
     return exact_t, out
 
 
-def _lateral(lat: LinearModel) -> list:
-    exact_t = find_modes(lat)
-    dr, rl, spi = exact_t.get("dutch_roll"), exact_t.get("roll"), exact_t.get("spiral")
-    i = {s: k for k, s in enumerate(lat.states)}
-    A = lat.A
-    out = [_real("roll", "literal", rl, A[i["p"], i["p"]])]
-    x = [i["beta"], i["p"], i["r"]]
-    out.append(_real("spiral", "residual", spi, CA.reduce(A, keep=[i["phi"]], eliminate=x)[0, 0]))
-    c = np.poly(A[:4, :4]) if A.shape[0] > 4 else np.poly(A)
-    out.append(_real("spiral", "ratio", spi, CA.spiral_ratio(c[3], c[4])))
-    out.append(_from_block("dutch_roll", "beta_r", dr, A, lat.states, [i["beta"], i["r"]]))
+def _dutch_roll_3(A, x, dr, rl):
+    """The 3rd-order (beta, p, r) dutch roll and roll approximations."""
     A3 = CA.block(A, x)
     vals, vecs = np.linalg.eig(A3)
     cplx = [k for k in range(3) if abs(vals[k].imag) > 1e-12]
@@ -375,16 +393,37 @@ def _lateral(lat: LinearModel) -> list:
         k = max(cplx, key=lambda j: vals[j].imag)
         lam = vals[k]
         c1, c0 = -2 * lam.real, abs(lam) ** 2
-        out.append(_second_order("dutch_roll", "beta_p_r", dr, c1, c0, vec=vecs[:, k],
-                                 states=("beta", "p", "r")))
         kr = [j for j in range(3) if j not in cplx][0]
-        out.append(_real("roll", "beta_p_r", rl, vals[kr]))
-    else:
-        fast = vals[int(np.argmax(np.abs(vals)))]
-        out.append(_real("roll", "beta_p_r", rl, fast, note="the 3rd-order form has three real roots"))
+        return [_second_order("dutch_roll", "beta_p_r", dr, c1, c0, vec=vecs[:, k], states=("beta", "p", "r")),
+                _real("roll", "beta_p_r", rl, vals[kr])]
+    fast = vals[int(np.argmax(np.abs(vals)))]
+    return [_real("roll", "beta_p_r", rl, fast, note="the 3rd-order form has three real roots")]
+
+
+def _lateral(lat: LinearModel) -> list:
+    exact_t = find_modes(lat)
+    dr, rl, spi = exact_t.get("dutch_roll"), exact_t.get("roll"), exact_t.get("spiral")
+    i = {s: k for k, s in enumerate(lat.states)}
+    A = lat.A
+    out = [_safe("roll", "literal", rl, lambda: _real("roll", "literal", rl, A[i["p"], i["p"]]))]
+    x = [i["beta"], i["p"], i["r"]]
+    out.append(_safe("spiral", "residual", spi, lambda: _real(
+        "spiral", "residual", spi, CA.reduce(A, keep=[i["phi"]], eliminate=x)[0, 0])))
+    c = np.poly(A[:4, :4]) if A.shape[0] > 4 else np.poly(A)
+    out.append(_safe("spiral", "ratio", spi, lambda: _real("spiral", "ratio", spi, CA.spiral_ratio(c[3], c[4]))))
+    out.append(_safe("dutch_roll", "beta_r", dr, lambda: _from_block(
+        "dutch_roll", "beta_r", dr, A, lat.states, [i["beta"], i["r"]])))
+    try:
+        with np.errstate(all="ignore"):
+            three = _dutch_roll_3(A, x, dr, rl)
+        three = [_safe(a.mode, a.method, a.exact, lambda a=a: a) for a in three]
+    except np.linalg.LinAlgError as exc:
+        three = [_undefined("dutch_roll", "beta_p_r", dr, f"LinAlgError: {exc}")]
+    out += three
     return exact_t, out
 
 
+@names_the_aircraft
 def approximations(aircraft: Aircraft, condition=None, *, axes: str = "longitudinal") -> ApproximationTable:
     """Every applicable approximation of one axis, with errors against the exact modes.
 

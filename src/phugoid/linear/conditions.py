@@ -14,11 +14,27 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.aircraft import Aircraft, FlightCondition, names_the_aircraft
 from phugoid.core.atmosphere import atmosphere
 from phugoid.errors import ModelError, PhugoidError
 
 __all__ = ["HOLD", "vary_condition"]
+
+#: largest airspeed [m/s] and Mach number [-] a varied condition may have (hypersonic)
+MAX_V, MAX_MACH = 1.0e4, 30.0
+#: largest factor by which a mass or an inertia may be scaled from the condition's
+MAX_SCALE = 1.0e6
+
+
+def _in_range(name, value, lo, hi, unit):
+    """``float(value)``, or a ModelError saying the sensible range (lo, hi]."""
+    v = float(value)
+    if not (math.isfinite(v) and lo < v <= hi):
+        if lo == 0:
+            raise ModelError(f"{name} must be positive and at most {hi:g} {unit}, got {v:g}")
+        raise ModelError(f"{name} = {v:g} {unit} is outside the sensible range ({lo:g}, {hi:g}] {unit}")
+    return v
+
 
 #: what is held when the airspeed or the altitude changes
 HOLD = ("qbar", "mach", "airspeed")
@@ -28,6 +44,7 @@ def _cond(aircraft, condition):
     return condition if isinstance(condition, FlightCondition) else aircraft.condition(condition)
 
 
+@names_the_aircraft
 def vary_condition(aircraft: Aircraft, condition, *, V=None, mach=None, altitude=None, hold: str = "qbar",
                    mass=None, Iy=None, Ix=None, Iz=None, xcg=None, derivatives=None) -> FlightCondition:
     """A new flight condition with some inputs changed and the trim recomputed.
@@ -96,7 +113,10 @@ def vary_condition(aircraft: Aircraft, condition, *, V=None, mach=None, altitude
             qbar = qbar * r
         M = M * (Vn / V0) / ra
         h = float(altitude)
+    if V is not None:
+        V = _in_range("airspeed", V, 0.0, MAX_V, "m/s")
     if mach is not None:
+        mach = _in_range("Mach number", mach, 0.0, MAX_MACH, "-")
         if not (math.isfinite(M) and M > 0):
             raise ModelError(f"condition '{cond.name}' has no Mach number to scale the airspeed from")
         V = Vn * float(mach) / M  # ratio: the nominal Mach gives the nominal airspeed exactly
@@ -109,15 +129,17 @@ def vary_condition(aircraft: Aircraft, condition, *, V=None, mach=None, altitude
     if not (Vn > 0 and qbar > 0):
         raise ModelError("airspeed and dynamic pressure must stay positive")
     ch.update(V=Vn, qbar=qbar, rho=rho, a=a, altitude=h, mach=M)
-    m_new = cond.mass if mass is None else float(mass)
-    if not m_new > 0:
-        raise ModelError(f"mass must be positive, got {mass} kg")
+    if not (math.isfinite(Vn) and math.isfinite(qbar) and Vn <= MAX_V):
+        raise ModelError(f"the varied condition's airspeed ({Vn:g} m/s) or dynamic pressure ({qbar:g} Pa) is "
+                         f"out of range")
+    m_new = cond.mass if mass is None else _in_range("mass", mass, cond.mass / MAX_SCALE, cond.mass * MAX_SCALE,
+                                                      "kg")
     ch["mass"] = m_new
     for key, val in (("Iy", Iy), ("Ix", Ix), ("Iz", Iz)):
         if val is not None:
-            if not val > 0:
-                raise ModelError(f"{key} must be positive, got {val} kg m^2")
-            ch[key] = float(val)
+            base = getattr(cond, key)
+            lo, hi = (base / MAX_SCALE, base * MAX_SCALE) if math.isfinite(base) and base > 0 else (0.0, math.inf)
+            ch[key] = _in_range(key, val, lo, hi, "kg m^2")
     derivs = dict(cond.derivatives)
     if derivatives:
         derivs.update({k: float(v) for k, v in derivatives.items()})

@@ -28,15 +28,14 @@ replaced by the applied hinge moment ``<surface>_hinge_moment`` [N m].
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 import numpy as np
 
-from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.aircraft import Aircraft, FlightCondition, names_the_aircraft
 from phugoid.core import controls_free as CF
 from phugoid.errors import DataError, ModelError
 from phugoid.linear.model import LinearModel
-from phugoid.surfaces import SURFACE_STATES, Controls, HingeSurface  # noqa: F401 (re-exported)
+from phugoid.surfaces import SURFACE_STATES, Controls, HingeSurface
 from phugoid.linear.forms import longitudinal_model
 from phugoid.linear.forms import lateral_model
 
@@ -119,6 +118,7 @@ def _augment(A, B, inputs, input_units, surf: HingeSurface, rows, where):
             [input_units[j] for j in others] + ["N m"])
 
 
+@names_the_aircraft
 def free_longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "napolitano",
                             controls: Controls | None = None) -> LinearModel:
     """The longitudinal model with the elevator free on its hinge (6th order).
@@ -170,6 +170,7 @@ def free_longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "
     return _finish(base, A, B, inputs, units, ("elevator",), T4, st4, un4, form)
 
 
+@names_the_aircraft
 def free_lateral_model(aircraft: Aircraft, condition=None, *, surfaces=("rudder",), form: str = "beta",
                        controls: Controls | None = None) -> LinearModel:
     """The lateral-directional model with the rudder and/or the aileron (tab) free.
@@ -238,6 +239,7 @@ def free_lateral_model(aircraft: Aircraft, condition=None, *, surfaces=("rudder"
     return _finish(base, A, B, inputs, units, surfaces, T4, st4, un4, form)
 
 
+@names_the_aircraft
 def controls_free_model(aircraft: Aircraft, condition=None, *, free, form: str | None = None,
                         controls: Controls | None = None) -> LinearModel:
     """Controls-free model for ``free`` = ``"elevator"``, ``"rudder"``, ``"aileron"`` (or a sequence

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.aircraft import Aircraft, FlightCondition, names_the_aircraft
 from phugoid.core import derivatives as CD
 from phugoid.core import linear as CL
 from phugoid.errors import ModelError
@@ -56,6 +56,7 @@ def _controls(cond: FlightCondition, axis: str):
     return out
 
 
+@names_the_aircraft
 def dimensional_derivatives(aircraft: Aircraft, condition) -> dict:
     """Absolute dimensional derivatives in stability axes [SI] at a condition.
 
@@ -179,6 +180,59 @@ def _matrix_canonical_lon(cond, target):
     return Ti @ m.A @ T, Ti @ m.B, list(m.inputs), V0
 
 
+#: entries of a state matrix beyond this magnitude make its eigenvalues meaningless [SI]
+MAX_ENTRY = 1e150
+
+
+def _suspects(aircraft: Aircraft, cond: FlightCondition) -> list[str]:
+    """Keys of ``cond`` whose values are far outside any aircraft's (for error messages)."""
+    out = []
+    scalars = {"V": cond.V, "mass": cond.mass, "Ix": cond.Ix, "Iy": cond.Iy, "Iz": cond.Iz, "Ixz": cond.Ixz,
+               "rho": cond.rho, "qbar": cond.qbar}
+    for k, v in scalars.items():
+        if math.isfinite(v) and (abs(v) > 1e100 or (k in ("V", "mass", "Ix", "Iy", "Iz", "rho", "qbar")
+                                                    and 0 < abs(v) < 1e-100)):
+            out.append(f"{k} = {v:.4g}")
+    for table in (cond.coefficients, cond.derivatives):
+        for k, v in table.items():
+            if isinstance(v, float) and math.isfinite(v) and abs(v) > 1e100:
+                out.append(f"{k} = {v:.4g}")
+    for k, m in cond.matrices.items():
+        for name, M in (("A", m.A), ("B", m.B)):
+            big = float(np.max(np.abs(M))) if np.size(M) else 0.0
+            if big > 1e100:
+                out.append(f"matrix.{k}.{name} (an entry of {big:.4g})")
+    return out
+
+
+def _guarded(build, aircraft, cond, axes):
+    """``build(aircraft, cond)`` with numerical failures (a singular mass matrix, overflow) reported
+    as a ModelError naming the suspect key."""
+    try:
+        with np.errstate(all="ignore"):
+            return build(aircraft, cond)
+    except (np.linalg.LinAlgError, ZeroDivisionError, OverflowError) as exc:
+        keys = _suspects(aircraft, cond)
+        why = f"check {', '.join(keys[:3])}" if keys else "check the derivatives, mass and inertias"
+        raise ModelError(f"the {axes} model cannot be built ({type(exc).__name__}: {exc}): {why}",
+                         key=keys[0].split(" ")[0] if keys else None) from None
+
+
+def _checked(aircraft: Aircraft, cond: FlightCondition, A, B, axes: str):
+    """``(A, B)``, or a ModelError naming the key that made the model non-finite or absurdly large."""
+    A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
+    with np.errstate(invalid="ignore"):
+        fine = np.all(np.isfinite(A)) and np.all(np.isfinite(B)) and float(np.max(np.abs(A), initial=0.0)) \
+            <= MAX_ENTRY
+    if fine:
+        return A, B
+    keys = _suspects(aircraft, cond)
+    why = f"check {', '.join(keys[:3])}" if keys else "check the derivatives, mass and inertias"
+    raise ModelError(f"the {axes} model is not finite or has entries above {MAX_ENTRY:g} (SI): {why}",
+                     key=keys[0].split(" ")[0] if keys else None)
+
+
+@names_the_aircraft
 def longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "napolitano") -> LinearModel:
     """The linear longitudinal model at a condition.
 
@@ -188,10 +242,10 @@ def longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "napol
     condition : str or FlightCondition
     form : str
         ``"napolitano"``: (u [m/s], alpha [rad], q [rad/s], theta [rad]),
-        stability axes (Napolitano, *Aircraft Dynamics*, ch. 4; seed 003 sec. 2.1);
+        stability axes (Napolitano, *Aircraft Dynamics*, ch. 4; Gehlot et al. (2019) sec. 2.1);
         ``"stability"``: (u, w, q, theta), stability axes (Etkin eq. 4.9,18);
         ``"body"``: (u, w, q, theta) in body axes (Etkin; needs alpha0);
-        ``"hybrid"``: (V, gamma, q, alpha) (Stengel, seed 000);
+        ``"hybrid"``: (V, gamma, q, alpha) (Stengel, Stengel (2012));
         ``"sixth"``: stability (u, w, q, theta) plus range x [m] and altitude h [m];
         ``"matrix"``: a form-c matrix exactly as given (converted to SI).
 
@@ -216,10 +270,11 @@ def longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "napol
         A, B, inputs, Vw = _matrix_canonical_lon(cond, _FORM_STATES[form])
         input_units = m.input_units
     else:
-        A, B, inputs = _canonical_lon(aircraft, cond)
+        A, B, inputs = _guarded(_canonical_lon, aircraft, cond, "longitudinal")
         input_units = tuple("-" if i == "throttle" else "rad" for i in inputs)
         if form == "matrix":
-            form = "napolitano"
+            raise ModelError(f"condition '{cond.name}' gives derivatives, not a state matrix: form 'matrix' "
+                             f"is for [matrix] data; use one of {', '.join(f for f in LON_FORMS if f != 'matrix')}")
     states = _FORM_STATES[form]
     if form == "sixth":
         if not math.isfinite(cond.V):
@@ -230,6 +285,7 @@ def longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "napol
         A6[4, :4] = [math.cos(g0), math.sin(g0), 0, -cond.V * math.sin(g0)]
         A6[5, :4] = [math.sin(g0), -math.cos(g0), 0, cond.V * math.cos(g0)]
         B6 = np.vstack([B, np.zeros((2, B.shape[1]))])
+        A6, B6 = _checked(aircraft, cond, A6, B6, "longitudinal")
         return LinearModel(A6, B6, states, tuple(_UNITS[s] for s in states), tuple(inputs), tuple(input_units),
                            axes="longitudinal", form=form, V0=V0, g=cond.g, name=name, rho=cond.rho)
     if form == "body":
@@ -237,10 +293,12 @@ def longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "napol
         T = np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
     else:
         T = _lon_rows(states, Vw)
+    A, B = _checked(aircraft, cond, A, B, "longitudinal")
     return LinearModel(T @ A @ np.linalg.inv(T), T @ B, states, tuple(_UNITS[s] for s in states), tuple(inputs),
                        tuple(input_units), axes="longitudinal", form=form, V0=V0, g=cond.g, name=name, rho=cond.rho)
 
 
+@names_the_aircraft
 def lateral_model(aircraft: Aircraft, condition=None, *, form: str = "beta") -> LinearModel:
     """The linear lateral-directional model at a condition.
 
@@ -285,18 +343,43 @@ def lateral_model(aircraft: Aircraft, condition=None, *, form: str = "beta") -> 
         inputs, input_units = list(m.inputs), m.input_units
     else:
         V0c = V0
-        A, B, inputs = _canonical_lat(aircraft, cond)
+        A, B, inputs = _guarded(_canonical_lat, aircraft, cond, "lateral")
         input_units = tuple("rad" for _ in inputs)
         if form == "matrix":
-            form = "beta"
+            raise ModelError(f"condition '{cond.name}' gives derivatives, not a state matrix: form 'matrix' "
+                             f"is for [matrix] data; use one of {', '.join(f for f in LAT_FORMS if f != 'matrix')}")
     states = _FORM_STATES[form]
     n = len(states)
+    if A.shape[0] > n:
+        coupling = np.abs(A[:n, n:])
+        if np.any(coupling > 1e-12 * max(float(np.max(np.abs(A))), 1e-300)):
+            i, j = np.unravel_index(int(np.argmax(coupling)), coupling.shape)
+            raise ModelError(f"condition '{cond.name}': the lateral matrix couples the heading psi into "
+                             f"d{('v', 'p', 'r', 'phi')[i]}/dt (A = {A[i, n + j]:.4g} in (v, p, r, phi, psi) "
+                             f"form); a 4-state '{form}' model would drop it: use form 'fifth' "
+                             f"(--lat-form fifth)")
+    A, B = _checked(aircraft, cond, A, B, "lateral")
     A, B = A[:n, :n] if A.shape[0] >= n else A, B[:n] if B.shape[0] >= n else B
     T = _lat_rows(states, V0c)[:, :n]
     return LinearModel(T @ A @ np.linalg.inv(T), T @ B, states, tuple(_UNITS[s] for s in states), tuple(inputs),
                        tuple(input_units), axes="lateral", form=form, V0=V0, g=cond.g, name=name, rho=cond.rho)
 
 
+def default_lateral_form(aircraft: Aircraft, condition=None) -> str:
+    """``"beta"``, or ``"fifth"`` when the condition's lateral matrix couples the heading into the
+    other states (a body-axis matrix at a non-zero pitch attitude), so that no entry is dropped."""
+    cond = _resolve(aircraft, condition)
+    m = cond.matrices.get("lateral") if cond.form == "matrix" else None
+    if m is None or "psi" not in m.states:
+        return "beta"
+    try:
+        lateral_model(aircraft, cond, form="beta")
+    except ModelError:
+        return "fifth"
+    return "beta"
+
+
+@names_the_aircraft
 def n_alpha(aircraft: Aircraft, condition=None) -> float:
     """Load factor per unit angle of attack, n/alpha [g/rad].
 

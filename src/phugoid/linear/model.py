@@ -1,7 +1,7 @@
 """The :class:`LinearModel` domain object: x_dot = A x + B u, with names and units."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 

@@ -20,6 +20,8 @@ from phugoid.surfaces import SURFACE_STATES
 from phugoid.units import DEG, FT
 
 OSCILLATORY_TOL = 1e-9
+#: roots below this fraction of the largest root's magnitude are neutral (exactly zero)
+NEUTRAL_TOL = 1e-10
 
 
 @dataclass(frozen=True)
@@ -262,10 +264,13 @@ def find_modes(model: LinearModel) -> ModeTable:
     aside the surface modes (``elevator``, ``rudder``, ``aileron``) by
     participation factor; the airframe modes are then named as above.
     """
-    vals, vecs = np.linalg.eig(model.A)
+    raw, vecs = np.linalg.eig(model.A)
     states = model.states
-    scale = max(1.0, float(np.max(np.abs(vals)))) if len(vals) else 1.0
-    neutral_idx = [i for i, l in enumerate(vals) if abs(l) < 1e-10 * scale
+    scale = max(1.0, float(np.max(np.abs(raw)))) if len(raw) else 1.0
+    # a root within round-off of zero (NEUTRAL_TOL relative to the largest) is zero: a matrix's
+    # heading root of 5.7e-17 1/s is neutral, not a divergence with T2 = 1.2e16 s
+    vals = np.where(np.abs(raw) < NEUTRAL_TOL * scale, 0.0, raw)
+    neutral_idx = [i for i, l in enumerate(vals) if l == 0
                    and states[int(np.argmax(np.abs(vecs[:, i])))] in ("x", "h", "psi")]
     modes = []
     for i in neutral_idx:
@@ -281,7 +286,7 @@ def find_modes(model: LinearModel) -> ModeTable:
         modes += _name_lateral(model, pairs, reals)
     order = {"short_period": 0, "phugoid": 1, "dutch_roll": 0, "roll": 1, "spiral": 2}
     modes.sort(key=lambda m: (order.get(m.name, 5), -abs(m.eigenvalue)))
-    return ModeTable(model=model, eigenvalues=tuple(complex(v) for v in vals), modes=tuple(modes))
+    return ModeTable(model=model, eigenvalues=tuple(complex(v) for v in raw), modes=tuple(modes))
 
 
 def _pair_mode(name, pair, states, refs, note="", roll_slip=(None, None)):

@@ -1,4 +1,4 @@
-"""Time responses of linear models: :func:`simulate_linear` and :class:`TimeHistory`.
+"""Time responses of linear models: :func:`simulate_linear` (results as :class:`~phugoid.linear.timehistory.TimeHistory`).
 
 The response is exact for inputs held constant over each sample (zero-order
 hold, :mod:`phugoid.core.lsim`).  Besides the model's states it gives derived
@@ -9,17 +9,15 @@ ahead of it, altitude change) and accepts wind disturbances as extra inputs
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
 import numpy as np
 
 from phugoid.core.lsim import lsim_zoh, uniform_step
-from phugoid.errors import DataError, ModelError, PhugoidError
+from phugoid.errors import DataError, ModelError
 from phugoid.linear.model import LinearModel
-from phugoid.units import FT, LBF
+from phugoid.linear.timehistory import TimeHistory
 
-__all__ = ["TimeHistory", "simulate_linear", "initial_condition_responses",
-           "WIND_INPUTS", "DERIVED_OUTPUTS", "column_name"]
+__all__ = ["simulate_linear", "initial_condition_responses", "WIND_INPUTS", "DERIVED_OUTPUTS"]
 
 #: Wind disturbance inputs and their SI units.
 WIND_INPUTS: dict[str, str] = {
@@ -41,237 +39,6 @@ DERIVED_OUTPUTS: dict[str, str] = {
     "theta": "rad",         # when the model's states are gamma and alpha
 }
 
-_SHORT = {"elevator": "de", "aileron": "da", "rudder": "dr", "throttle": "dT", "stabilizer": "ih",
-          "flap": "df", "n_z": "nz", "n_z_x": "nz_x", "n_y": "ny"}
-
-
-# ---------------------------------------------------------------------------
-# units for export
-# ---------------------------------------------------------------------------
-
-def _unit_conversion(unit: str, units: str) -> tuple[str, float]:
-    """Column suffix and factor from SI for ``unit`` in the ``units`` system."""
-    imperial = units == "imperial"
-    table = {
-        "rad": ("deg", 180.0 / math.pi),
-        "rad/s": ("degps", 180.0 / math.pi),
-        "rad/s^2": ("degps2", 180.0 / math.pi),
-        "m/s": ("ftps", 1 / FT) if imperial else ("mps", 1.0),
-        "m/s^2": ("ftps2", 1 / FT) if imperial else ("mps2", 1.0),
-        "m": ("ft", 1 / FT) if imperial else ("m", 1.0),
-        "N": ("lbf", 1 / LBF) if imperial else ("N", 1.0),
-        "g": ("g", 1.0),
-        "s": ("s", 1.0),
-        "1": ("", 1.0), "-": ("", 1.0), "": ("", 1.0),
-    }
-    if unit in table:
-        return table[unit]
-    safe = "".join(c if c.isalnum() else "_" for c in unit).strip("_")
-    return safe, 1.0
-
-
-def column_name(name: str, unit: str, units: str = "SI") -> str:
-    """CSV column name for a variable: short name and unit, e.g. ``alpha_deg``, ``de_deg``.
-
-    Parameters
-    ----------
-    name : str
-        Variable name (state, output or input).
-    unit : str
-        Its SI unit.
-    units : {"SI", "imperial"}
-        Unit system of the export (angles are always in degrees).
-    """
-    suffix, _ = _unit_conversion(unit, units)
-    short = _SHORT.get(name, name)
-    return f"{short}_{suffix}" if suffix else short
-
-
-def _check_units(units: str) -> str:
-    if units not in ("SI", "imperial"):
-        raise DataError(f"units must be 'SI' or 'imperial', got {units!r}")
-    return units
-
-
-def _frozen(a) -> np.ndarray:
-    a = np.array(a, dtype=float)
-    a.setflags(write=False)
-    return a
-
-
-# ---------------------------------------------------------------------------
-# TimeHistory
-# ---------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class TimeHistory:
-    """A sampled time response, in SI units and radians.
-
-    Parameters
-    ----------
-    t : ndarray, shape (N,)
-        Sample times [s].
-    states : ndarray, shape (N, n)
-        State perturbations [state units].
-    outputs : ndarray, shape (N, p)
-        Derived outputs [output units].
-    inputs : ndarray, shape (N, m)
-        Inputs as applied (held over each step) [input units].
-    state_names, state_units, output_names, output_units, input_names, input_units : tuple of str
-        Names and SI units of the columns.
-    name : str
-        Label (e.g. the model's name and the manoeuvre).
-    V0 : float
-        Reference airspeed of the model [m/s].
-    """
-
-    t: np.ndarray
-    states: np.ndarray
-    outputs: np.ndarray
-    inputs: np.ndarray
-    state_names: tuple[str, ...]
-    state_units: tuple[str, ...]
-    output_names: tuple[str, ...] = ()
-    output_units: tuple[str, ...] = ()
-    input_names: tuple[str, ...] = ()
-    input_units: tuple[str, ...] = ()
-    name: str = ""
-    V0: float = float("nan")
-    meta: dict = field(default_factory=dict, compare=False)
-
-    def __post_init__(self):
-        t = _frozen(self.t)
-        N = t.size
-        for fld, names, units in (("states", self.state_names, self.state_units),
-                                  ("outputs", self.output_names, self.output_units),
-                                  ("inputs", self.input_names, self.input_units)):
-            a = _frozen(getattr(self, fld))
-            if a.ndim == 1 and len(names) == 1:
-                a = _frozen(a[:, None])
-            if a.size == 0 and not names:
-                a = _frozen(np.zeros((N, 0)))
-            if a.ndim != 2 or a.shape[0] != N or a.shape[1] != len(names) or len(units) != len(names):
-                raise DataError(f"TimeHistory {fld}: expected shape ({N}, {len(names)}) with as many "
-                                f"units, got {a.shape} and {len(units)} units")
-            object.__setattr__(self, fld, a)
-            object.__setattr__(self, f"{fld[:-1]}_names", tuple(names))
-            object.__setattr__(self, f"{fld[:-1]}_units", tuple(units))
-        object.__setattr__(self, "t", t)
-        allnames = self.names
-        if len(set(allnames)) != len(allnames):
-            raise DataError(f"TimeHistory names must be unique, got {', '.join(allnames)}")
-
-    # -- access ---------------------------------------------------------------
-    @property
-    def names(self) -> tuple[str, ...]:
-        """All variable names: states, then outputs, then inputs."""
-        return self.state_names + self.output_names + self.input_names
-
-    def _locate(self, name: str):
-        for arr, names, units in ((self.states, self.state_names, self.state_units),
-                                  (self.outputs, self.output_names, self.output_units),
-                                  (self.inputs, self.input_names, self.input_units)):
-            if name in names:
-                i = names.index(name)
-                return arr[:, i], units[i]
-        raise DataError(f"time history has no variable '{name}' (has: {', '.join(self.names)})")
-
-    def get(self, name: str) -> np.ndarray:
-        """The samples of one variable [SI units, radians]."""
-        return self._locate(name)[0]
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        return self.get(name)
-
-    def __contains__(self, name: str) -> bool:
-        return name in self.names
-
-    def unit(self, name: str) -> str:
-        """SI unit of one variable."""
-        return self._locate(name)[1]
-
-    def peak(self, name: str) -> tuple[float, float]:
-        """Largest absolute excursion of a variable: ``(value, time)`` [SI, s]."""
-        x = self.get(name)
-        k = int(np.argmax(np.abs(x)))
-        return float(x[k]), float(self.t[k])
-
-    # -- export ---------------------------------------------------------------
-    def columns(self, units: str = "SI") -> dict[str, np.ndarray]:
-        """Export columns: ``t_s`` then every variable named with its unit.
-
-        Parameters
-        ----------
-        units : {"SI", "imperial"}
-            Lengths and speeds in m, m/s or ft, ft/s; angles always in deg,
-            rates in deg/s, load factors in g.
-        """
-        _check_units(units)
-        cols = {"t_s": np.asarray(self.t)}
-        for name in self.names:
-            x, unit = self._locate(name)
-            _, factor = _unit_conversion(unit, units)
-            key = column_name(name, unit, units)
-            if key in cols:
-                key = f"{name}_{key}"
-            cols[key] = x * factor
-        return cols
-
-    def to_csv(self, path, *, units: str = "SI") -> None:
-        """Write the history as CSV (header row, one row per sample).
-
-        Parameters
-        ----------
-        path : str or path-like
-            Output file; it is overwritten.
-        units : {"SI", "imperial"}
-            See :meth:`columns`.
-        """
-        cols = self.columns(units)
-        data = np.column_stack(list(cols.values()))
-        with open(path, "w", encoding="utf-8", newline="") as f:
-            f.write(",".join(cols) + "\n")
-            np.savetxt(f, data, delimiter=",", fmt="%.10g")
-
-    def to_dataframe(self, *, units: str = "SI"):
-        """A pandas DataFrame of :meth:`columns` (needs pandas)."""
-        try:
-            import pandas as pd
-        except ImportError as exc:
-            raise PhugoidError("to_dataframe needs pandas: pip install pandas") from exc
-        return pd.DataFrame(self.columns(units))
-
-    def to_dict(self) -> dict:
-        """Plain-Python form (lists), SI units, for JSON."""
-        def block(arr, names, units):
-            return {n: {"unit": u, "values": arr[:, i].tolist()} for i, (n, u) in enumerate(zip(names, units))}
-        return {"name": self.name, "V0": self.V0, "t": self.t.tolist(),
-                "states": block(self.states, self.state_names, self.state_units),
-                "outputs": block(self.outputs, self.output_names, self.output_units),
-                "inputs": block(self.inputs, self.input_names, self.input_units)}
-
-    def plot(self, **kwargs):
-        """Time-history grid; see :func:`phugoid.plotting.time_history_plot`."""
-        from phugoid.plotting import time_history_plot
-
-        return time_history_plot(self, **kwargs)
-
-    def __repr__(self) -> str:
-        N = self.t.size
-        head = (f"TimeHistory {self.name!r}: {N} samples"
-                + (f", t = {self.t[0]:g} .. {self.t[-1]:g} s" if N else ""))
-        rows = [head, f"  {'variable':<12} {'unit':<7} {'min':>12} {'max':>12} {'final':>12}"]
-        for name in self.names:
-            x, unit = self._locate(name)
-            if N:
-                rows.append(f"  {name:<12} {unit:<7} {x.min():12.5g} {x.max():12.5g} {x[-1]:12.5g}")
-        return "\n".join(rows)
-
-
-# ---------------------------------------------------------------------------
-# model bookkeeping: derived outputs and wind columns
-# ---------------------------------------------------------------------------
-
 def _idx(model: LinearModel, *names):
     for n in names:
         if n in model.states:
@@ -291,7 +58,7 @@ def _wind_column(model: LinearModel, name: str) -> np.ndarray:
 
     The aerodynamic forces see the motion relative to the air, so a wind
     component enters exactly like minus the matching state: ``L[:, u_wind] =
-    -A[:, u]``, ``L[:, alpha_wind] = -A[:, alpha]`` (seed 000: df/dV_wind =
+    -A[:, u]``, ``L[:, alpha_wind] = -A[:, alpha]`` (Stengel (2012): df/dV_wind =
     -df/dV, df/dalpha_wind = -df/dalpha).
     """
     A = model.A
@@ -372,7 +139,7 @@ def _derived(model: LinearModel, Aa, Ba, name: str, *, nz_x, gamma0):
         if c is not None:
             V0 = _need_V0(model, "n_z")
             cg, dg = _rate_row(Aa, Ba, c)
-            # Stengel (seed 001): n_z = (V_N / g) d(gamma)/dt, plus the
+            # Stengel (Stengel (2014a)): n_z = (V_N / g) d(gamma)/dt, plus the
             # gravity term -sin(gamma0) d(gamma) off level flight
             c_nz = V0 / g * cg - math.sin(gamma0) * c
             d_nz = V0 / g * dg
@@ -475,7 +242,7 @@ def simulate_linear(model: LinearModel, t, inputs: dict | None = None, *, x0=Non
     * ``gamma = theta - alpha`` (stability axes), or the state itself;
     * ``n_z = (V0 / g) gamma_dot - sin(gamma0) gamma`` [g], the change of the
       load factor normal to the flight path, positive in a pull-up
-      (Stengel, seed 001: ``n_z = (V_N/g)(q - alpha_dot)``), with
+      (Stengel, Stengel (2014a): ``n_z = (V_N/g)(q - alpha_dot)``), with
       ``gamma_dot`` from the model's own rows, so a step in elevator gives a
       jump in ``n_z``;
     * ``n_z_x = n_z + (x / g) q_dot`` at ``x`` metres ahead of the c.g.;
@@ -483,7 +250,7 @@ def simulate_linear(model: LinearModel, t, inputs: dict | None = None, *, x0=Non
       exactly by adding it as a state of the discretised system;
     * ``n_y = (V0 / g)(beta_dot + r) - phi`` [g] (lateral, level flight).
 
-    Wind inputs follow Stengel's disturbance matrix (seed 000, seed 004):
+    Wind inputs follow Stengel's disturbance matrix (Stengel (2012), Stengel (2014b)):
     the aerodynamic forces see the air-relative motion, ``L[:, u_wind] =
     -A[:, u]`` and ``L[:, alpha_wind] = -A[:, alpha]``; ``u_wind`` is the
     wind along the stability x axis (positive forward: a tailwind gust lowers
@@ -552,7 +319,15 @@ def simulate_linear(model: LinearModel, t, inputs: dict | None = None, *, x0=Non
             C[n + r, k_int] = 1.0
             k_int += 1
     xa0 = np.concatenate([x_init, np.zeros(n_int)])
-    Y = lsim_zoh(Aa, Baug, U, t, xa0, C=C, D=D if np.any(D) else None, backend=backend)
+    if not np.all(np.isfinite(x_init)):
+        raise DataError(f"x0 must be finite (no NaN or inf): {dict(zip(model.states, x_init.tolist()))}")
+    with np.errstate(over="ignore", invalid="ignore"):
+        Y = lsim_zoh(Aa, Baug, U, t, xa0, C=C, D=D if np.any(D) else None, backend=backend)
+    if not np.all(np.isfinite(Y)):
+        col = int(np.argmax(~np.all(np.isfinite(Y), axis=0)))
+        what = (model.states + tuple(out_names))[col]
+        raise ModelError(f"the response of {what} overflows (not finite): the input or initial condition is too "
+                         f"large for the model")
 
     return TimeHistory(
         t=t, states=Y[:, :n], outputs=Y[:, n:], inputs=U,
@@ -589,7 +364,7 @@ def initial_condition_responses(model: LinearModel, t, *, magnitudes: dict | Non
 
     Notes
     -----
-    Stengel, MAE 331 (seeds 000 and 001), "4th-order initial-condition
+    Stengel, MAE 331 (Stengel (2012) and Stengel (2014a)), "4th-order initial-condition
     responses of business jet at two time scales": four initial conditions
     ``V(0), gamma(0), q(0), alpha(0)``.
     """

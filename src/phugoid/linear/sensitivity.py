@@ -44,7 +44,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.aircraft import Aircraft, FlightCondition, names_the_aircraft
 from phugoid.core import sensitivity as CS
 from phugoid.errors import ModelError
 from phugoid.io.schema import DIM_LAT, DIM_LON, NONDIM_LAT, NONDIM_LON
@@ -269,8 +269,30 @@ def _parameters(aircraft, cond, axes, kinds):
     return out
 
 
-def _step(value, scale):
-    return REL_STEP * (abs(value) if value != 0 else scale)
+def _step(value, scale, rel=None):
+    """Central-difference step for a parameter [its unit]: relative to the value, never below
+    ``rel`` times the scale of its kind (a tiny or zero value would give a step that underflows)."""
+    return (REL_STEP if rel is None else rel) * max(abs(value), scale)
+
+
+def _entry_steps(A, lam, v, rel):
+    """Unit-consistent central-difference steps for the entries of ``A`` [units of A_ij].
+
+    A_ij has the unit of x_i / (x_j s); ``rel |lambda| |v_i| / |v_j|``, with ``v`` the mode's
+    right eigenvector, has the same unit and perturbs the eigenvalue by about ``rel |lambda|``
+    times the entry's participation, so round-off (eps |A| cond / h) stays far below the
+    truncation error whatever the states' units.  Entries whose column state does not move in
+    the mode (|v_j| ~ 0) get the step of the largest entry of their row.
+    """
+    av = np.abs(np.asarray(v))
+    big = float(np.max(av))
+    vj = np.where(av > 1e-9 * big, av, np.nan)
+    H = rel * abs(lam) * av[:, None] / vj[None, :]
+    H = np.where(np.isfinite(H) & (H > 0), H, np.nan)
+    row = np.nanmax(np.where(np.isfinite(H), H, -np.inf), axis=1, keepdims=True)
+    fallback = rel * max(abs(lam), 1e-300) * np.ones_like(A)
+    H = np.where(np.isfinite(H), H, np.where(np.isfinite(row) & (row > 0), row, fallback))
+    return H
 
 
 def _scales(params):
@@ -279,7 +301,7 @@ def _scales(params):
     for name, kind, value, _, _ in params:
         key = (kind, name[0])
         sc[key] = max(sc.get(key, 0.0), abs(value))
-    return {k: (0.01 * v if v > 0 else 1.0) for k, v in sc.items()}
+    return {k: (0.01 * v if v > 1e-150 else 1.0) for k, v in sc.items()}
 
 
 def _resolve_mode(aircraft, cond, mode, axes):
@@ -297,6 +319,7 @@ def _resolve_mode(aircraft, cond, mode, axes):
     return axes, model, m
 
 
+@names_the_aircraft
 def mode_sensitivities(aircraft: Aircraft, condition, mode: str = "phugoid", *, axes: str | None = None,
                        kinds=KINDS, check: bool = False, fd_rel_step: float = 1e-4) -> SensitivityTable:
     """Sensitivities of one mode's eigenvalue to the condition's parameters.
@@ -337,19 +360,22 @@ def mode_sensitivities(aircraft: Aircraft, condition, mode: str = "phugoid", *, 
         md = CS.modal_derivatives(lam0, dl)
         fd = None
         if check:
-            hf = fd_rel_step * (abs(value) if value != 0 else scales[(kind, name[0])])
+            hf = _step(value, scales[(kind, name[0])], fd_rel_step)
             fd = complex(_nearest(build(value + hf), lam0) - _nearest(build(value - hf), lam0)) / (2 * hf)
         rows.append(_row(name, kind, value, unit, dl, md, fd))
     if "matrix" in kinds:
         S = CS.entry_sensitivity(A0, lam0)
         st = model.states
+        if check:
+            vals, vecs = np.linalg.eig(A0)
+            H = _entry_steps(A0, lam0, vecs[:, int(np.argmin(np.abs(vals - lam0)))], fd_rel_step)
         for i in range(S.shape[0]):
             for j in range(S.shape[1]):
                 dl = complex(S[i, j])
                 md = CS.modal_derivatives(lam0, dl)
                 fd = None
                 if check:
-                    hf = fd_rel_step * max(abs(A0[i, j]), 1e-3)
+                    hf = float(H[i, j])
                     E = np.zeros_like(A0)
                     E[i, j] = hf
                     fd = complex(_nearest(A0 + E, lam0) - _nearest(A0 - E, lam0)) / (2 * hf)
@@ -370,6 +396,7 @@ def _nearest(A, lam):
     return complex(vals[int(np.argmin(np.abs(vals - lam)))])
 
 
+@names_the_aircraft
 def finite_difference(aircraft: Aircraft, condition, mode: str, parameter: str, *, kind: str | None = None,
                       rel_step: float = 1e-4) -> complex:
     """d lambda/d p of ``mode`` by central differences of the eigenvalue [1/s per unit p].

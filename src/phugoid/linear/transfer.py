@@ -19,7 +19,7 @@ q              rad/s   pitch rate
 theta          rad     pitch attitude
 gamma          rad     flight-path angle, theta - alpha
 n_z            g       normal load factor at the c.g., (V0/g) gamma_dot (positive up;
-                       Stengel, seed 001, "Normal Load Factor"); has a feed-through term
+                       Stengel, Stengel (2014a), "Normal Load Factor"); has a feed-through term
 x, h           m       range and altitude (``sixth`` form only)
 beta           rad     sideslip, v/V0
 v              m/s     side velocity
@@ -36,7 +36,7 @@ angle of attack is alpha - wind_alpha) and ``wind_beta`` [rad] (v_wind/V0,
 positive towards the right wing: the aerodynamic sideslip is beta -
 wind_beta).  Wind enters only the aerodynamic forces and moments (the
 quasi-steady model of Etkin, *Dynamics of Atmospheric Flight*, 1972, ch. 13;
-Stengel's L matrix, seed 001: df/dV_wind = -df/dV, df/dalpha_wind =
+Stengel's L matrix, Stengel (2014a): df/dV_wind = -df/dV, df/dalpha_wind =
 -df/dalpha): its columns are minus the stability-axis u, alpha (or beta)
 columns of A with the kinematic rows (theta, x, h, phi, psi) zeroed.  The
 gust-rate terms (Z_w_dot, M_w_dot times w_wind_dot) are neglected.
@@ -48,7 +48,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.aircraft import Aircraft, FlightCondition, names_the_aircraft
 from phugoid.core import cramer as CC
 from phugoid.errors import ModelError
 from phugoid.linear.model import LinearModel
@@ -57,10 +57,10 @@ from phugoid.linear.modes import _r
 from phugoid.linear.approx import napolitano_derivatives
 from phugoid.core.routh import routh_hurwitz
 
-__all__ = ["TransferFunction", "CharacteristicEquation", "SteadyState", "LON_OUTPUTS", "LAT_OUTPUTS",
+__all__ = ["TransferFunction", "CharacteristicEquation", "LON_OUTPUTS", "LAT_OUTPUTS",
            "WIND_INPUTS", "output_row", "with_wind_inputs", "transfer_function", "transfer_functions",
            "characteristic_equation", "condition_model", "condition_transfer_function",
-           "condition_characteristic_equation", "cramer_transfer_functions", "steady_state", "output_names"]
+           "condition_characteristic_equation", "cramer_transfer_functions", "output_names"]
 
 LON_OUTPUTS = ("u", "V", "alpha", "w", "q", "theta", "gamma", "n_z", "x", "h")
 LAT_OUTPUTS = ("beta", "v", "p", "r", "phi", "psi")
@@ -163,7 +163,11 @@ class TransferFunction:
         return (f"TransferFunction {self.output}/{self.input} [{self.units['gain']}]\n"
                 f"  N(s) = {np.array2string(self.numerator, precision=6)}\n"
                 f"  D(s) = {np.array2string(self.denominator, precision=6)}\n"
-                f"  = {self.factored()}\n  DC gain {self.dc_gain:.6g}, high-frequency gain {self.gain:.6g}")
+                f"  = {self.factored()}\n  DC gain {self.dc_gain_text()}, high-frequency gain {self.gain:.6g}")
+
+    def dc_gain_text(self) -> str:
+        """The DC gain as text: a number, or "unbounded (pole at s = 0)"."""
+        return f"{self.dc_gain:.6g}" if math.isfinite(self.dc_gain) else "unbounded (pole at s = 0)"
 
 
 @dataclass(frozen=True)
@@ -176,15 +180,15 @@ class CharacteristicEquation:
         Monic coefficients, highest power first [1/s^k].
     roots : ndarray of complex
         Its roots [1/s].
-    seed003 : ndarray or None
-        For a longitudinal condition with derivative data, seed 003's
+    cramer_quartic : ndarray or None
+        For a longitudinal condition with derivative data, Gehlot et al. (2019)'s
         un-normalised quartic (A1, B1, C1, D1, E1) from Cramer's rule,
         A1 = V - Z_alphadot [m/s] (the monic one times A1).
     """
 
     coefficients: np.ndarray
     roots: np.ndarray
-    seed003: np.ndarray | None = None
+    cramer_quartic: np.ndarray | None = None
     name: str = ""
 
     def routh(self):
@@ -193,9 +197,9 @@ class CharacteristicEquation:
 
     def to_dict(self) -> dict:
         d = {"coefficients": [_r(x, 10) for x in self.coefficients], "roots": _cx(self.roots)}
-        if self.seed003 is not None:
-            d["seed003"] = dict(zip("ABCDE", (_r(x, 10) for x in self.seed003)))
-            d["seed003_units"] = "A [m/s], B [m/s^2], C [m/s^3], D [m/s^4], E [m/s^5] (monic form times A)"
+        if self.cramer_quartic is not None:
+            d["cramer_quartic"] = dict(zip("ABCDE", (_r(x, 10) for x in self.cramer_quartic)))
+            d["cramer_quartic_units"] = "A [m/s], B [m/s^2], C [m/s^3], D [m/s^4], E [m/s^5] (monic form times A)"
         return d
 
 
@@ -321,8 +325,10 @@ def _dc(num, den):
     while len(num) > 1 and len(den) > 1 and abs(num[-1]) <= tol * np.max(np.abs(num)) \
             and abs(den[-1]) <= tol * np.max(np.abs(den)):
         num, den = num[:-1], den[:-1]
+    if not np.any(num):
+        return 0.0                      # the output does not respond to this input
     if abs(den[-1]) <= tol * np.max(np.abs(den)):
-        return math.inf if num[-1] != 0 else float("nan")
+        return math.inf                 # a pole at the origin: the response grows without bound
     return float(num[-1] / den[-1])
 
 
@@ -360,7 +366,11 @@ def transfer_function(model: LinearModel, *, output: str, input: str) -> Transfe
     den = CC.characteristic_polynomial(model.A)
     num, scale = CC.ss_numerator(model.A, model.B[:, j], c, float(d[j]))
     num = _trim(num, scale)
-    zeros = np.roots(num) if len(num) > 1 else np.zeros(0, complex)
+    with np.errstate(all="ignore"):
+        zeros = np.roots(num / np.max(np.abs(num))) if len(num) > 1 else np.zeros(0, complex)
+    if not np.all(np.isfinite(zeros)):
+        raise ModelError(f"the {output}/{input} numerator's coefficients span too many orders of magnitude "
+                         f"for its zeros to be found ({np.array2string(num, precision=3)})")
     poles = np.linalg.eigvals(model.A)
     return TransferFunction(output=output, input=input, numerator=num, denominator=den,
                             zeros=np.asarray(zeros, complex), poles=np.asarray(poles, complex),
@@ -386,6 +396,7 @@ def _cond(aircraft, condition):
     return condition if isinstance(condition, FlightCondition) else aircraft.condition(condition)
 
 
+@names_the_aircraft
 def condition_model(aircraft: Aircraft, condition, axes: str, *, wind: bool = True) -> LinearModel:
     """The model transfer functions are computed on: Napolitano's (u, alpha, q, theta) or (beta, p, r, phi), with wind inputs."""
     cond = _cond(aircraft, condition)
@@ -406,15 +417,17 @@ def _axes_of(output):
     raise ModelError(f"unknown output '{output}'; expected one of {', '.join(LON_OUTPUTS + LAT_OUTPUTS)}")
 
 
+@names_the_aircraft
 def condition_transfer_function(aircraft: Aircraft, condition, *, output: str, input: str) -> TransferFunction:  # noqa: A002
     """Transfer function output/input at a flight condition (axes chosen from the output's name)."""
     axes = _axes_of(output)
     return transfer_function(condition_model(aircraft, condition, axes), output=output, input=input)
 
 
+@names_the_aircraft
 def condition_characteristic_equation(aircraft: Aircraft, condition, axes: str = "longitudinal",
                                       ) -> CharacteristicEquation:
-    """Characteristic equation at a condition; longitudinal ones also carry seed 003's A1..E1."""
+    """Characteristic equation at a condition; longitudinal ones also carry Gehlot et al. (2019)'s A1..E1."""
     cond = _cond(aircraft, condition)
     ce = characteristic_equation(condition_model(aircraft, cond, axes, wind=False))
     if axes == "longitudinal":
@@ -422,13 +435,14 @@ def condition_characteristic_equation(aircraft: Aircraft, condition, axes: str =
         if nd is not None:
             k = {key: v for key, v in nd.items() if key != "controls"}
             den = np.array([float(x) for x in CC.longitudinal_coefficients(**k)["den"]])
-            ce = CharacteristicEquation(coefficients=ce.coefficients, roots=ce.roots, seed003=den, name=ce.name)
+            ce = CharacteristicEquation(coefficients=ce.coefficients, roots=ce.roots, cramer_quartic=den, name=ce.name)
     return ce
 
 
+@names_the_aircraft
 def cramer_transfer_functions(aircraft: Aircraft, condition, *, input: str = "elevator",  # noqa: A002
                               script_typos: bool = False, theta1: float | None = None) -> dict:
-    """Seed 003's closed-form coefficients (Cramer's rule) at a condition.
+    """Gehlot et al. (2019)'s closed-form coefficients (Cramer's rule) at a condition.
 
     Parameters
     ----------
@@ -462,60 +476,3 @@ def cramer_transfer_functions(aircraft: Aircraft, condition, *, input: str = "el
     Xd, Zd, Md = ctrl[input]
     out = CC.longitudinal_coefficients(**nd, X_d=Xd, Z_d=Zd, M_d=Md, script_typos=script_typos)
     return {k: np.array([float(x) for x in v]) for k, v in out.items()}
-
-
-@dataclass(frozen=True)
-class SteadyState:
-    """Steady-state response x_ss = -A^-1 B u to constant inputs.
-
-    Attributes
-    ----------
-    inputs : dict
-        Input name -> constant value [input units].
-    outputs : dict
-        Output name -> steady value [output units, see ``units``].
-    units : dict
-    """
-
-    inputs: dict
-    outputs: dict
-    units: dict
-    name: str = ""
-
-    def to_dict(self) -> dict:
-        return {"inputs": dict(self.inputs), "outputs": {k: _r(v, 8) for k, v in self.outputs.items()},
-                "units": dict(self.units)}
-
-
-def steady_state(model: LinearModel, inputs: dict) -> SteadyState:
-    """Steady-state response of every available output to constant inputs.
-
-    Parameters
-    ----------
-    model : LinearModel
-    inputs : dict
-        Input name -> constant value, e.g. ``{"throttle": 0.1}`` [input units].
-
-    Raises
-    ------
-    ModelError
-        For an unknown input, or a singular A (a neutral root: no steady state).
-
-    Notes
-    -----
-    0 = A x + B u, so x = -A^-1 B u (the DC gains times the inputs).
-    """
-    if any(k in WIND_INPUTS[model.axes] for k in inputs) and not set(WIND_INPUTS[model.axes]) <= set(model.inputs):
-        model = with_wind_inputs(model)
-    u = np.zeros(model.B.shape[1])
-    for k, v in inputs.items():
-        u[model.input_index(k)] = float(v)
-    if abs(np.linalg.det(model.A)) < 1e-14 * max(1.0, np.max(np.abs(model.A))) ** model.n_states:
-        raise ModelError("the model has a root at the origin (neutral mode); it has no steady state")
-    x = -np.linalg.solve(model.A, model.B @ u)
-    outs, units = {}, {}
-    for name in output_names(model):
-        c, d, unit = output_row(model, name)
-        outs[name] = float(c @ x + d @ u)
-        units[name] = unit
-    return SteadyState(inputs=dict(inputs), outputs=outs, units=units, name=model.name)

@@ -1,12 +1,12 @@
-"""Aerodynamic and thrust model for the nonlinear equations of motion.
+"""Aerodynamic model for the nonlinear equations of motion.
 
 :class:`AeroModel` gives the force and moment coefficients at any state from
 a coefficient build-up about a reference point, optional tables for
-nonlinear behaviour, and user-supplied Python callables.
-:class:`ThrustModel` gives the thrust against throttle, airspeed and density.
-Both are built from one flight condition of an aircraft file by
-:meth:`AeroModel.from_condition` and :meth:`ThrustModel.from_condition`
-(or by :func:`phugoid.nonlinear.model.nonlinear_model`, which does both).
+nonlinear behaviour (:mod:`phugoid.nonlinear.tables`), and user-supplied
+Python callables.  It is built from one flight condition of an aircraft file
+by :meth:`AeroModel.from_condition` (or by
+:func:`phugoid.nonlinear.model.nonlinear_model`, which also builds the thrust
+model of :mod:`phugoid.nonlinear.thrust`).
 
 The build-up
 ------------
@@ -32,7 +32,7 @@ The u-derivatives follow Roskam's definition C_X_u = U1 dC_X/du (the loader
 converts other definitions); they are applied as a Mach dependence, so at
 constant altitude dC/dV = C_u / V_ref, and at another altitude the same
 Mach gives the same coefficient (compressibility is what they describe,
-Stengel seed 001 "Velocity-dependent derivative definitions").  Dynamic
+Stengel (2014a), "Velocity-dependent derivative definitions").  Dynamic
 pressure qbar = rho V^2 / 2 provides the remaining speed dependence (the
 2 C_L1 terms of Roskam's Table 5.1).
 
@@ -41,10 +41,9 @@ projected on the plane of symmetry (stability axes at the current alpha);
 the side force is along body y; rolling and yawing moments are about the
 stability axes *of the reference condition* (body axes turned by alpha_ref),
 as the file's derivatives are; :class:`phugoid.nonlinear.model.NonlinearModel`
-turns them into body axes.  The thrust acts along a line at
-``incidence`` above the body x axis; by default ``incidence = -alpha_ref``,
-i.e. along the reference stability x axis, which is what Roskam's thrust
-derivatives (C_Tx along x_s, no normal component) assume.
+turns them into body axes.  The thrust and its line are those of
+:class:`phugoid.nonlinear.thrust.ThrustModel`; the build-up carries only the
+thrust pitching-moment terms that its moment arm does not.
 
 Tables and callables
 --------------------
@@ -81,15 +80,14 @@ import math
 from collections import namedtuple
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
-from typing import Callable, Mapping
-
-import numpy as np
+from typing import Mapping
 
 from phugoid.errors import ModelError
 from phugoid.io.schema import CONTROLS
+from phugoid.nonlinear.tables import Table1D, Table2D
+from phugoid.nonlinear.thrust import speed_exponent
 
-__all__ = ["AeroModel", "ThrustModel", "AeroState", "Table1D", "Table2D",
-           "LON_AERO_CONTROLS", "LAT_AERO_CONTROLS", "CONTROL_SUFFIX"]
+__all__ = ["AeroModel", "AeroState", "LON_AERO_CONTROLS", "LAT_AERO_CONTROLS", "CONTROL_SUFFIX"]
 
 #: input name -> derivative suffix (``"elevator" -> "de"``)
 CONTROL_SUFFIX = {name: s for s, (name, _ax) in CONTROLS.items()}
@@ -105,260 +103,6 @@ AeroState = namedtuple("AeroState", "alpha beta V mach p_hat q_hat r_hat control
 
 def _frozen(d):
     return MappingProxyType(dict(d or {}))
-
-
-# ---------------------------------------------------------------------------
-# tables
-# ---------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class Table1D:
-    """A one-dimensional table y(x), linear interpolation, held constant outside.
-
-    Parameters
-    ----------
-    x : array_like
-        Breakpoints, strictly increasing [SI, rad].
-    y : array_like
-        Values [-].
-    """
-
-    x: np.ndarray
-    y: np.ndarray
-
-    def __post_init__(self):
-        x = np.array(self.x, dtype=float)
-        y = np.array(self.y, dtype=float)
-        if x.ndim != 1 or x.size < 2 or y.shape != x.shape:
-            raise ModelError(f"Table1D needs x and y of the same length >= 2, got {x.shape} and {y.shape}")
-        if np.any(np.diff(x) <= 0) or not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
-            raise ModelError("Table1D x must be finite and strictly increasing, y finite")
-        x.setflags(write=False)
-        y.setflags(write=False)
-        object.__setattr__(self, "x", x)
-        object.__setattr__(self, "y", y)
-
-    def __call__(self, v):
-        r = np.interp(v, self.x, self.y)
-        return float(r) if np.ndim(r) == 0 else r
-
-    def slope(self, v):
-        """dy/dx of the interpolant at ``v`` (0 outside the table)."""
-        v = np.asarray(v, dtype=float)
-        i = np.clip(np.searchsorted(self.x, v, side="right") - 1, 0, self.x.size - 2)
-        s = (self.y[i + 1] - self.y[i]) / (self.x[i + 1] - self.x[i])
-        s = np.where((v < self.x[0]) | (v > self.x[-1]), 0.0, s)
-        return float(s) if s.ndim == 0 else s
-
-    @property
-    def range(self):
-        return float(self.x[0]), float(self.x[-1])
-
-
-@dataclass(frozen=True)
-class Table2D:
-    """A table z(x, y) on a rectangular grid, bilinear, held constant outside.
-
-    Parameters
-    ----------
-    x : array_like, shape (nx,)
-        First argument breakpoints (e.g. alpha [rad]), strictly increasing.
-    y : array_like, shape (ny,)
-        Second argument breakpoints (e.g. elevator [rad]), strictly increasing.
-    z : array_like, shape (nx, ny)
-        Values [-].
-    """
-
-    x: np.ndarray
-    y: np.ndarray
-    z: np.ndarray
-
-    def __post_init__(self):
-        x, y, z = (np.array(a, dtype=float) for a in (self.x, self.y, self.z))
-        if x.ndim != 1 or y.ndim != 1 or x.size < 2 or y.size < 2 or z.shape != (x.size, y.size):
-            raise ModelError(f"Table2D needs x (nx >= 2), y (ny >= 2) and z of shape (nx, ny), "
-                             f"got {x.shape}, {y.shape}, {z.shape}")
-        if np.any(np.diff(x) <= 0) or np.any(np.diff(y) <= 0):
-            raise ModelError("Table2D breakpoints must be strictly increasing")
-        for a, n in ((x, "x"), (y, "y"), (z, "z")):
-            a.setflags(write=False)
-            object.__setattr__(self, n, a)
-
-    def _locate(self, grid, v):
-        v = np.clip(np.asarray(v, dtype=float), grid[0], grid[-1])
-        i = np.clip(np.searchsorted(grid, v, side="right") - 1, 0, grid.size - 2)
-        h = grid[i + 1] - grid[i]
-        return i, (v - grid[i]) / h, h
-
-    def _eval(self, a, b):
-        i, tx, hx = self._locate(self.x, a)
-        j, ty, hy = self._locate(self.y, b)
-        z = self.z
-        z00, z10, z01, z11 = z[i, j], z[i + 1, j], z[i, j + 1], z[i + 1, j + 1]
-        val = (1 - tx) * (1 - ty) * z00 + tx * (1 - ty) * z10 + (1 - tx) * ty * z01 + tx * ty * z11
-        dx = ((1 - ty) * (z10 - z00) + ty * (z11 - z01)) / hx
-        dy = ((1 - tx) * (z01 - z00) + tx * (z11 - z10)) / hy
-        a = np.asarray(a, dtype=float)
-        b = np.asarray(b, dtype=float)
-        dx = np.where((a < self.x[0]) | (a > self.x[-1]), 0.0, dx)
-        dy = np.where((b < self.y[0]) | (b > self.y[-1]), 0.0, dy)
-        return val, dx, dy
-
-    def __call__(self, a, b):
-        v = self._eval(a, b)[0]
-        return float(v) if np.ndim(v) == 0 else v
-
-    def slopes(self, a, b):
-        """(dz/dx, dz/dy) at (a, b)."""
-        _, dx, dy = self._eval(a, b)
-        return (float(dx), float(dy)) if np.ndim(dx) == 0 else (dx, dy)
-
-
-# ---------------------------------------------------------------------------
-# thrust
-# ---------------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class ThrustModel:
-    """Thrust against throttle, airspeed and density.
-
-    T = throttle * T_per_throttle * (V / V_ref)^n_V * (rho / rho_ref)^n_rho
-
-    Parameters
-    ----------
-    T_per_throttle : float
-        Thrust per unit throttle at V_ref and rho_ref [N].
-    V_ref : float
-        Reference airspeed [m/s].
-    rho_ref : float
-        Reference density [kg/m^3].
-    velocity_exponent : float
-        n_V: 0 constant thrust (jet), -1 constant power (propeller);
-        Stengel's C_T_V = dC_T/dV and Roskam's C_Tx_u relate to it by
-        C_Tx_u = (n_V - 2) C_Tx1.
-    density_exponent : float
-        n_rho (0: thrust independent of altitude at fixed throttle).
-    incidence : float
-        Stengel's i, angle of the thrust line above the body x axis [rad].
-    moment_arm : float
-        Distance of the thrust line below the c.g. [m]: pitching moment
-        T * moment_arm (nose up for a positive arm).
-    throttle_ref : float
-        Throttle at the reference condition [-].
-    throttle_limits : tuple of float
-        Allowed throttle range [-] (used by trim).
-    function : callable, optional
-        ``function(throttle, V, rho, mach) -> T [N]`` replacing the law above.
-
-    Notes
-    -----
-    Without a throttle derivative (C_Tx_dT) in the aircraft file the throttle
-    is the thrust relative to the thrust at the reference condition
-    (throttle 1 there); with one, dT/d(throttle) = qbar S C_Tx_dT.
-    """
-
-    T_per_throttle: float
-    V_ref: float
-    rho_ref: float
-    velocity_exponent: float = 0.0
-    density_exponent: float = 0.0
-    incidence: float = 0.0
-    moment_arm: float = 0.0
-    throttle_ref: float = 1.0
-    throttle_limits: tuple = (0.0, math.inf)
-    function: Callable | None = field(default=None, compare=False)
-
-    def thrust(self, throttle, V, rho, mach=None):
-        """Thrust [N] at throttle [-], airspeed V [m/s], density rho [kg/m^3]."""
-        if self.function is not None:
-            return self.function(throttle, V, rho, mach)
-        T = throttle * self.T_per_throttle
-        if self.velocity_exponent != 0.0:
-            T = T * (V / self.V_ref) ** self.velocity_exponent
-        if self.density_exponent != 0.0:
-            T = T * (rho / self.rho_ref) ** self.density_exponent
-        return T
-
-    def partials(self, throttle, V, rho, mach=None, *, a=None):
-        """(T [N], dT/dV [N s/m], dT/dthrottle [N]) at fixed density.
-
-        For a user ``function`` the partials are central differences.
-        """
-        if self.function is not None:
-            hV = 1e-6 * max(abs(V), 1.0)
-            ht = 1e-6 * max(abs(throttle), 1.0)
-            aa = a if a is not None else (V / mach if mach else None)
-            mp = (lambda v: v / aa) if aa else (lambda v: mach)
-            T = self.function(throttle, V, rho, mach)
-            dV = (self.function(throttle, V + hV, rho, mp(V + hV))
-                  - self.function(throttle, V - hV, rho, mp(V - hV))) / (2 * hV)
-            dt = (self.function(throttle + ht, V, rho, mach) - self.function(throttle - ht, V, rho, mach)) / (2 * ht)
-            return T, dV, dt
-        T = self.thrust(throttle, V, rho)
-        per = self.thrust(1.0, V, rho)
-        return T, self.velocity_exponent * T / V, per
-
-    @classmethod
-    def from_condition(cls, aircraft, condition, *, incidence=None, velocity_exponent=None,
-                       density_exponent=0.0, throttle_limits=(0.0, math.inf), function=None,
-                       alpha_ref=None):
-        """Thrust model matching the thrust derivatives of a flight condition.
-
-        Parameters
-        ----------
-        aircraft : Aircraft
-        condition : str or FlightCondition
-        incidence : float, optional
-            Thrust-line angle above the body x axis [rad]; default
-            ``-alpha0`` (along the reference stability x axis, as Roskam's
-            derivatives assume).
-        velocity_exponent : float, optional
-            Default from the file: n_V = (C_Tx_u + 2 C_Tx1) / C_Tx1.
-        density_exponent : float
-            Default 0.
-        throttle_limits : tuple
-            Allowed throttle range [-].
-        function : callable, optional
-            User thrust law, see the class.
-        alpha_ref : float, optional
-            Reference angle of attack [rad] (default the condition's alpha0).
-        """
-        cond = condition if not isinstance(condition, str) else aircraft.condition(condition)
-        d, co = cond.derivatives, cond.coefficients
-        S = aircraft.geometry.S
-        a0 = cond.alpha0 if alpha_ref is None else alpha_ref
-        i = -cond.alpha0 if incidence is None else float(incidence)
-        CTx1 = float(co.get("CTx", co.get("CD", 0.0)))
-        if not math.isfinite(CTx1):
-            CTx1 = 0.0
-        qS = cond.qbar * S
-        cai = math.cos(a0 + i)
-        T_ref = CTx1 * qS / cai
-        if velocity_exponent is None:
-            CTx_u = float(d.get("CTx_u", -2.0 * CTx1))
-            velocity_exponent = (CTx_u + 2.0 * CTx1) / CTx1 if CTx1 != 0.0 else 0.0
-        if "CTx_dT" in d and d["CTx_dT"] != 0.0:
-            per = float(d["CTx_dT"]) * qS / cai
-            t_ref = T_ref / per
-        else:
-            per = T_ref if T_ref != 0.0 else qS
-            t_ref = 1.0 if T_ref != 0.0 else 0.0
-        CmT1 = float(co.get("CmT", 0.0))
-        arm = CmT1 * qS * aircraft.geometry.c / T_ref if T_ref != 0.0 else 0.0
-        # density that reproduces the file's dynamic pressure exactly
-        rho_ref = 2.0 * cond.qbar / cond.V ** 2
-        return cls(T_per_throttle=float(per), V_ref=float(cond.V), rho_ref=float(rho_ref),
-                   velocity_exponent=float(velocity_exponent), density_exponent=float(density_exponent),
-                   incidence=i, moment_arm=float(arm), throttle_ref=float(t_ref),
-                   throttle_limits=tuple(throttle_limits), function=function)
-
-
-# ---------------------------------------------------------------------------
-# aerodynamics
-# ---------------------------------------------------------------------------
-
-_LON_VARS = ("alpha", "u", "q", "alphadot")
-_LAT_VARS = ("beta", "p", "r")
 
 
 @dataclass(frozen=True)
@@ -504,7 +248,7 @@ class AeroModel:
         # thrust moment terms beyond the moment arm (ThrustModel.from_condition)
         CTx1 = float(co.get("CTx", co["CD"]))
         CmT1 = float(co.get("CmT", 0.0))
-        nV = (d.get("CTx_u", -2 * CTx1) + 2 * CTx1) / CTx1 if CTx1 else 0.0
+        nV = speed_exponent(CTx1, d.get("CTx_u", -2 * CTx1))
         dCmT_u = d.get("CmT_u", 0.0) + (2.0 - nV) * CmT1 if CmT1 else d.get("CmT_u", 0.0)
         validity = {"alpha": (cond.alpha0 - math.radians(8.0), cond.alpha0 + math.radians(8.0)),
                     "mach": (max(mach - 0.05, 0.0), mach + 0.05) if mach > 0.6 else (0.0, 0.7)}
@@ -631,7 +375,7 @@ class AeroModel:
 
         Notes
         -----
-        Analytic for the build-up and tables (Stengel seed 000: C_L_V =
+        Analytic for the build-up and tables (Stengel (2012): C_L_V =
         dC_L/dV = C_L_M / a, C_L_q = (c / 2V) C_L_qhat, "Pitch-rate
         derivative definitions"); central differences of the whole
         coefficient function when user callables are present.

@@ -1,12 +1,14 @@
 """Linearisation of the nonlinear model about a trim point: F, G and L.
 
-Stengel (seeds 000, 001, 004): the perturbation dynamics about a nominal
-(trimmed) point are dx_dot = F dx + G du + L dw with the Jacobians
-F = df/dx, G = df/du, L = df/dw of the nonlinear equations.  Two ways:
+Stengel (2012), Stengel (2014a) and Stengel (2014b): the perturbation
+dynamics about a nominal (trimmed) point are dx_dot = F dx + G du + L dw
+with the Jacobians F = df/dx, G = df/du, L = df/dw of the nonlinear
+equations (:mod:`phugoid.nonlinear.model`, :mod:`phugoid.core.eom`).  Two ways:
 
 ``method="numerical"`` (every form)
-    Central differences (seed 001 "Numerical calculation of the sensitivity
-    matrices"; seed 004 "Numerical estimation of the Jacobian matrix"),
+    Central differences (Stengel (2014a), "Numerical calculation of the
+    sensitivity matrices"; Stengel (2014b), "Numerical estimation of the
+    Jacobian matrix"),
     column j = [f(x + h_j e_j) - f(x - h_j e_j)] / (2 h_j), with the step
     rule h_j = eps^(1/3) max(|x_j|, s_j): eps the machine precision, s_j a
     typical size of the variable (the trim speed for velocities, 1 rad for
@@ -16,7 +18,7 @@ F = df/dx, G = df/du, L = df/dw of the nonlinear equations.  Two ways:
     relative error.
 
 ``method="analytical"`` (hybrid form)
-    Stengel's term-by-term formulas (seed 000, "Sensitivity of velocity
+    Stengel's term-by-term formulas (Stengel (2012), "Sensitivity of velocity
     dynamics to state perturbations" and the following slides), with the
     thrust incidence i kept, evaluated with the coefficient partials of the
     aerodynamic model (:meth:`phugoid.nonlinear.aero.AeroModel.longitudinal_partials`),
@@ -29,7 +31,7 @@ Disturbances are a wind along the trim stability axes (fixed in the earth):
 ``u_wind`` along the trim velocity (positive forward: a tailwind), ``w_wind``
 normal to it (positive down), ``v_wind`` to the right (12-state), all
 [m/s], as in :func:`phugoid.linear.response.simulate_linear`.  For the hybrid form
-the exact derivative differs from seed 000's shortcut df/dalpha_wind =
+the exact derivative differs from Stengel (2012)'s shortcut df/dalpha_wind =
 -df/dalpha by the tilt of the lift and drag with the relative wind: row 1
 has (C_D_alpha - C_L) qbar S / m where -df/dalpha has (C_T sin(alpha + i) +
 C_D_alpha) qbar S / m.
@@ -43,8 +45,9 @@ import numpy as np
 
 from phugoid.errors import ModelError
 from phugoid.linear.model import LinearModel
-from phugoid.nonlinear.model import UNITS, NonlinearModel, trim_axes_wind_to_earth as _wind_earth
-from phugoid.nonlinear.trim import TrimPoint, _alt
+from phugoid.core.eom import stability_wind_to_earth
+from phugoid.nonlinear.model import UNITS, NonlinearModel
+from phugoid.nonlinear.trim_point import TrimPoint, _alt
 
 __all__ = ["Jacobians", "linearize", "central_difference", "step_sizes", "hybrid_jacobians",
            "linearize_batch"]
@@ -217,7 +220,7 @@ def linearize(point: TrimPoint, *, form: str = "hybrid", method: str = "numerica
     Parameters
     ----------
     point : TrimPoint
-        From :func:`phugoid.nonlinear.trim.trim` (or :func:`phugoid.nonlinear.trim.reference_point`).
+        From :func:`phugoid.nonlinear.trim.trim` (or :func:`phugoid.nonlinear.trim_point.reference_point`).
     form : str
         ``"hybrid"`` (V, gamma, q, alpha; default), ``"body"``, ``"body6"``,
         ``"hybrid6"`` or ``"full"`` (12 states).
@@ -264,7 +267,7 @@ def _numerical(model, point, form, rel_step):
 
     def fun(Z):
         X, U, W = Z[:, :n], Z[:, n:n + m], Z[:, n + m:]
-        wind = _wind_earth(form, W, point.gamma)
+        wind = stability_wind_to_earth(W, point.gamma)
         if form == "full":
             return model.f_full(X, U, wind)
         return model.f(form, X, U, wind, h=ha)
@@ -332,7 +335,7 @@ def hybrid_jacobians(model: NonlinearModel, point: TrimPoint):
 
     Notes
     -----
-    Seed 000, with C_X_V = dC_X/dV, C_X_q = dC_X/dq, C_X_alpha = dC_X/dalpha,
+    Stengel (2012), with C_X_V = dC_X/dV, C_X_q = dC_X/dq, C_X_alpha = dC_X/dalpha,
     qbar = rho V^2 / 2 and C_T = T / (qbar S), thrust at alpha + i to the velocity::
 
         df1/dV     = [(C_T_V cos(a+i) - C_D_V) qbar S + (C_T cos(a+i) - C_D) rho V S] / m

@@ -1,32 +1,34 @@
-"""The nonlinear flight model of an aircraft and its simulation.
+"""The nonlinear flight model of an aircraft: state derivatives in five forms.
 
 :func:`nonlinear_model` builds a :class:`NonlinearModel` (mass, inertias,
-the aerodynamic and thrust models of :mod:`phugoid.nonlinear.aero`, and the
-standard atmosphere varying with altitude) from a flight condition of an
-aircraft file.  Its state derivative is available in five forms:
+the aerodynamic model of :mod:`phugoid.nonlinear.aero`, the thrust model of
+:mod:`phugoid.nonlinear.thrust`, and the standard atmosphere varying with
+altitude) from a flight condition of an aircraft file.  The forces and
+moments are this module's; the equations of motion they drive are the plain
+functions of :mod:`phugoid.core.eom`.  The state derivative is available in
+five forms:
 
-=========  ==============================================  ==========================
+=========  ==============================================  ===============================
 form       states                                          equations
-=========  ==============================================  ==========================
-body       u, w, q, theta                                  seed 000, 4th order
-body6      u, w, q, theta, x, z (z down)                   seed 000, 6th order
-hybrid     V, gamma, q, alpha                              seed 000, hybrid
+=========  ==============================================  ===============================
+body       u, w, q, theta                                  Stengel (2012), 4th order
+body6      u, w, q, theta, x, z (z down)                   Stengel (2012), 6th order
+hybrid     V, gamma, q, alpha                              Stengel (2012), hybrid
 hybrid6    V, gamma, q, alpha, x, h (h up)                 hybrid with range, height
-full       u, v, w, x, y, z, p, q, r, phi, theta, psi      seed 004, 12 states, I_xz
-=========  ==============================================  ==========================
+full       u, v, w, x, y, z, p, q, r, phi, theta, psi      Stengel (2014b), 12 states, I_xz
+=========  ==============================================  ===============================
 
 The 4-state forms hold the altitude fixed (density and speed of sound of the
 trim altitude, as the linear models assume); the others follow the altitude
 state through the atmosphere of the aircraft file (``us1976`` or
 ``ardc1959``), scaled so that the file's dynamic pressure is reproduced
-exactly at the file's condition.
+exactly at the file's condition.  A steady uniform wind (earth axes) enters
+every form through the air-relative velocity.
 
-:func:`simulate_nonlinear` integrates the model from a trim point with
-scipy's ``solve_ivp`` (RK45, DOP853, LSODA, BDF, Radau: explicit Runge-Kutta,
-Adams/BDF switching, implicit BDF and Radau, the families of seed 004) or a
-fixed-step classical Runge-Kutta (``"RK4"``), and returns the same
-:class:`~phugoid.linear.response.TimeHistory` as the linear simulation, as
-perturbations from the trim.
+Trim is :mod:`phugoid.nonlinear.trim`, linearisation
+:mod:`phugoid.nonlinear.linearize`, time responses
+:mod:`phugoid.nonlinear.simulate` (scipy's ``solve_ivp`` methods, the
+ODE-solver families of Stengel (2014b), or a fixed-step RK4).
 """
 from __future__ import annotations
 
@@ -37,10 +39,11 @@ from typing import Mapping
 
 import numpy as np
 
-from phugoid.nonlinear.aero import LAT_AERO_CONTROLS, LON_AERO_CONTROLS, AeroModel, ThrustModel
 from phugoid.core import eom
 from phugoid.core.atmosphere import atmosphere
 from phugoid.errors import ModelError
+from phugoid.nonlinear.aero import LAT_AERO_CONTROLS, LON_AERO_CONTROLS, AeroModel
+from phugoid.nonlinear.thrust import ThrustModel
 
 __all__ = ["NonlinearModel", "nonlinear_model", "FORMS", "METHODS"]
 
@@ -111,6 +114,9 @@ class NonlinearModel:
     control_limits : mapping
         Input name -> (min, max) [rad; throttle -] used by trim.
     atmosphere : str
+    aircraft_name, condition_name : str
+    source : str
+        The aircraft file (or the aircraft's name), for messages.
     """
 
     name: str
@@ -136,6 +142,7 @@ class NonlinearModel:
     atm_a: np.ndarray = field(default=None, repr=False, compare=False)
     aircraft_name: str = ""
     condition_name: str = ""
+    source: str = ""
 
     def __post_init__(self):
         object.__setattr__(self, "control_limits", MappingProxyType(dict(self.control_limits)))
@@ -178,19 +185,20 @@ class NonlinearModel:
         if isinstance(h, float):
             h0, dh, n, rl, al = self._atm_fast
             k = (h - h0) / dh
+            if not (0.0 <= k <= n - 1):     # also refuses nan
+                raise ModelError(f"{self.source}, condition '{self.condition_name}': altitude {h:.6g} m is "
+                                 f"outside the atmosphere table of the model ({self.atm_h[0]:.0f} m to "
+                                 f"{self.atm_h[-1]:.0f} m)")
             i = int(k)
-            if not (0.0 <= k <= n - 1):
-                raise ModelError(f"altitude {h:.1f} m is outside the atmosphere table of the model "
-                                 f"({self.atm_h[0]:.0f} m to {self.atm_h[-1]:.0f} m)")
             if i >= n - 1:
                 i = n - 2
             f = k - i
             return ((rl[i] + f * (rl[i + 1] - rl[i])) * self.rho_ref,
                     (al[i] + f * (al[i + 1] - al[i])) * self.a_ref)
         h = np.asarray(h, dtype=float)
-        if np.any(h < self.atm_h[0]) or np.any(h > self.atm_h[-1]):
-            raise ModelError(f"altitude outside the atmosphere table of the model "
-                             f"({self.atm_h[0]:.0f} m to {self.atm_h[-1]:.0f} m)")
+        if not np.all((h >= self.atm_h[0]) & (h <= self.atm_h[-1])):
+            raise ModelError(f"{self.source}, condition '{self.condition_name}': altitude outside the "
+                             f"atmosphere table of the model ({self.atm_h[0]:.0f} m to {self.atm_h[-1]:.0f} m)")
         return np.interp(h, self.atm_h, self.atm_rho) * self.rho_ref, np.interp(h, self.atm_h, self.atm_a) * self.a_ref
 
     # -- forces -------------------------------------------------------------
@@ -290,7 +298,7 @@ class NonlinearModel:
         T, D, L, M, Dad, Lad, Mad = self.longitudinal_forces(Va, aa, q, ctl, rho, a)
         out = eom.hybrid_longitudinal(V, gam, q, alpha, T, D, L, M, mass=self.mass, Iy=self.Iy, g=self.g,
                                       thrust_incidence=self.thrust.incidence, D_ad=Dad, L_ad=Lad, M_ad=Mad,
-                                      eps=eps)
+                                      eps=eps, V_air=None if wind is None else Va)
         return _join(out if six else out[:4], _is_single(x))
 
     def f_body(self, x, u, wind=None, *, h=None):
@@ -310,8 +318,9 @@ class NonlinearModel:
         Va = m.sqrt(ua * ua + wa * wa)
         alpha = m.atan2(wa, ua)
         X, Z, M, X_ad, Z_ad, M_ad = self._body_forces_lon(Va, alpha, q, ctl, rho, a)
+        air = {} if wind is None else {"u_air": ua, "w_air": wa}
         out = eom.body_longitudinal(ub, wb, q, th, X, Z, M, mass=self.mass, Iy=self.Iy, g=self.g,
-                                    X_ad=X_ad, Z_ad=Z_ad, M_ad=M_ad)
+                                    X_ad=X_ad, Z_ad=Z_ad, M_ad=M_ad, **air)
         return _join(out if six else out[:4], _is_single(x))
 
     def f_full(self, x, u, wind=None):
@@ -349,8 +358,9 @@ class NonlinearModel:
             Ls, Ns = qS * ae.b * Cl, qS * ae.b * Cn
             Lb = Ls * csa - Ns * ssa
             Nb = Ls * ssa + Ns * csa
+        air = {} if wind is None else {"u_air": ua, "v_air": va, "w_air": wa}
         out = eom.rigid_body(ub, vb, wb, p, q, r, phi, th, psi, X, Y, Z, Lb, M, Nb, mass=self.mass, Ix=self.Ix,
-                             Iy=self.Iy, Iz=self.Iz, Ixz=self.Ixz, g=self.g, X_ad=X_ad, Z_ad=Z_ad, M_ad=M_ad)
+                             Iy=self.Iy, Iz=self.Iz, Ixz=self.Ixz, g=self.g, X_ad=X_ad, Z_ad=Z_ad, M_ad=M_ad, **air)
         return _join(out, _is_single(x))
 
     def side_force(self, x, u):
@@ -386,7 +396,6 @@ DEFAULT_LIMITS = {"elevator": (-math.radians(30), math.radians(30)),
 
 
 def _atmosphere_table(model: str, h_ref: float):
-
     lo = max(-4900.0, h_ref - 20000.0)
     hi = min(h_ref + 20000.0, 79000.0)
     dh = 25.0
@@ -472,31 +481,5 @@ def nonlinear_model(aircraft, condition=None, *, reference: str = "condition", t
                           gamma_ref=cond.gamma0, inputs=inputs,
                           control_limits={k: v for k, v in limits.items() if k in inputs},
                           atmosphere=aircraft.atmosphere, atm_h=atm_h, atm_rho=atm_rho, atm_a=atm_a,
-                          aircraft_name=aircraft.name, condition_name=cond.name)
-
-
-# ---------------------------------------------------------------------------
-# simulation
-# ---------------------------------------------------------------------------
-
-def trim_axes_wind_to_earth(form: str, dw, gamma0: float):
-    """Earth-axis wind from components along the trim stability axes.
-
-    Parameters
-    ----------
-    form : str
-        Model form; ``full`` takes (u_wind, v_wind, w_wind), the others (u_wind, w_wind).
-    dw : array_like, shape (..., 2) or (..., 3)
-        Wind along the trim velocity (positive forward), [to the right,] and
-        normal to it (positive down) [m/s]; these directions are fixed in the
-        earth (heading 0).
-    gamma0 : float
-        Trim flight-path angle [rad].
-    """
-    dw = np.asarray(dw, dtype=float)
-    cg, sg = math.cos(gamma0), math.sin(gamma0)
-    if form == "full":
-        uw, vw, ww = dw[..., 0], dw[..., 1], dw[..., 2]
-        return np.stack([uw * cg + ww * sg, vw, -uw * sg + ww * cg], axis=-1)
-    uw, ww = dw[..., 0], dw[..., 1]
-    return np.stack([uw * cg + ww * sg, -uw * sg + ww * cg], axis=-1)
+                          aircraft_name=aircraft.name, condition_name=cond.name,
+                          source=str(aircraft.path or aircraft.name))

@@ -15,10 +15,12 @@ import numpy as np
 
 from phugoid.core import eom
 from phugoid.errors import DataError, ModelError
-from phugoid.linear.response import TimeHistory, input_samples
+from phugoid.linear.response import input_samples
+from phugoid.linear.timehistory import TimeHistory
 from phugoid.nonlinear.aero import LAT_AERO_CONTROLS, LON_AERO_CONTROLS
-from phugoid.nonlinear.model import FORMS, METHODS, UNITS, NonlinearModel, nonlinear_model, trim_axes_wind_to_earth
-from phugoid.nonlinear.trim import TrimPoint, trim
+from phugoid.nonlinear.model import FORMS, METHODS, UNITS, NonlinearModel, nonlinear_model
+from phugoid.nonlinear.trim import trim
+from phugoid.nonlinear.trim_point import TrimPoint
 
 
 _WIND_KEYS = ("u_wind", "v_wind", "w_wind", "alpha_wind", "beta_wind")
@@ -28,7 +30,7 @@ def _derived_abs(model, form, X, U, Wd, g, ha=None):
     """Absolute V, alpha, beta, theta, gamma, h, n_z for states X (N, n)."""
     cols = {}
     if form.startswith("hybrid"):
-        V, gam, q, al = X[:, 0], X[:, 1], X[:, 2], X[:, 3]
+        V, gam, al = X[:, 0], X[:, 1], X[:, 3]
         cols.update(V=V, alpha=al, theta=gam + al, gamma=gam)
         if form == "hybrid6":
             cols["h"] = X[:, 5]
@@ -44,7 +46,7 @@ def _derived_abs(model, form, X, U, Wd, g, ha=None):
         xd, yd, zd = eom.earth_velocity(u, v, w, X[:, 9], X[:, 10], X[:, 11])
         cols.update(V=V, alpha=np.arctan2(w, u), beta=np.arcsin(v / V), theta=X[:, 10],
                     gamma=np.arcsin(np.clip(-zd / V, -1, 1)), h=-X[:, 5])
-    # normal load factor: n_z = (V gamma_dot + g cos(gamma)) / g (Stengel, seed 001), from the equations
+    # normal load factor: n_z = (V gamma_dot + g cos(gamma)) / g (Stengel (2014a)), from the equations
     if form != "full":
         Xd = model.f(form, X, U, Wd, h=ha)
         if form.startswith("hybrid"):
@@ -100,7 +102,7 @@ def _as_history(name, model, form, t, X, Xtrim, U, Utrim, inputs_names, Wd_hist,
     dX = X - Xn
     Wd = None
     if Wd_hist is not None:
-        Wd = trim_axes_wind_to_earth(form, Wd_hist, point.gamma)
+        Wd = eom.stability_wind_to_earth(Wd_hist, point.gamma)
     der = _derived_abs(model, form, X, U, Wd, g, ha)
     der0 = _derived_abs(model, form, Xn, np.repeat(Utrim[None, :], t.size, axis=0), None, g, ha)
     out_names = [k for k in ("V", "alpha", "beta", "theta", "gamma", "n_z", "h") if k in der and k not in states]
@@ -257,7 +259,7 @@ def simulate_nonlinear(aircraft, condition=None, t=None, inputs: dict | None = N
         if key not in states:
             raise ModelError(f"x0: form '{form}' has no state '{key}' (states: {', '.join(states)})")
         X0[states.index(key)] += float(val)
-    Wearth = trim_axes_wind_to_earth(form, Wd, point.gamma) if has_wind else None
+    Wearth = eom.stability_wind_to_earth(Wd, point.gamma) if has_wind else None
     ha = None if form not in ("body", "hybrid") else (None if point.h == model.h_ref else point.h)
 
     def rhs(x, u, w):
@@ -267,64 +269,76 @@ def simulate_nonlinear(aircraft, condition=None, t=None, inputs: dict | None = N
                       for s in states])
     atol_v = rtol * scale if atol is None else atol
     t0 = time.perf_counter()
-    nfev = 0
-    if method == "RK4":
-        dt = np.diff(t)
-        n_sub = 1 if max_step is None else max(1, int(math.ceil(float(np.max(dt)) / max_step - 1e-9)))
-        segs = [(U[k], None if Wearth is None else Wearth[k]) for k in range(N - 1)]
-        X, nfev = _rk4(rhs, t, X0, segs, n_sub)
-    else:
-        change = np.ones(N, dtype=bool)
-        if N > 1:
-            change[1:] = np.any(U[1:] != U[:-1], axis=1)
-            if has_wind:
-                change[1:] |= np.any(Wd[1:] != Wd[:-1], axis=1)
-        if callables:
-            change[:] = False
-        change[0] = True
-        starts = np.flatnonzero(change)
-        X = np.empty((N, X0.size))
-        x = X0
-        kw = dict(method=method, rtol=rtol, atol=atol_v)
-        if max_step is not None:
-            kw["max_step"] = max_step
-        if len(starts) <= max_segments and not callables:
-            bounds = list(starts) + [N - 1]
-            for i, k0 in enumerate(starts):
-                k1 = bounds[i + 1]
-                if k1 == k0:
-                    X[k0] = x
-                    continue
-                u, w = U[k0], (None if Wearth is None else Wearth[k0])
-                sol = solve_ivp(lambda tt, xx: rhs(xx, u, w), (t[k0], t[k1]), x, t_eval=t[k0:k1 + 1], **kw)
+
+    def integrate():
+        nfev = 0
+        if method == "RK4":
+            dt = np.diff(t)
+            n_sub = 1 if max_step is None else max(1, int(math.ceil(float(np.max(dt)) / max_step - 1e-9)))
+            segs = [(U[k], None if Wearth is None else Wearth[k]) for k in range(N - 1)]
+            X, nfev = _rk4(rhs, t, X0, segs, n_sub)
+        else:
+            change = np.ones(N, dtype=bool)
+            if N > 1:
+                change[1:] = np.any(U[1:] != U[:-1], axis=1)
+                if has_wind:
+                    change[1:] |= np.any(Wd[1:] != Wd[:-1], axis=1)
+            if callables:
+                change[:] = False
+            change[0] = True
+            starts = np.flatnonzero(change)
+            X = np.empty((N, X0.size))
+            x = X0
+            kw = dict(method=method, rtol=rtol, atol=atol_v)
+            if max_step is not None:
+                kw["max_step"] = max_step
+            if len(starts) <= max_segments and not callables:
+                bounds = list(starts) + [N - 1]
+                for i, k0 in enumerate(starts):
+                    k1 = bounds[i + 1]
+                    if k1 == k0:
+                        X[k0] = x
+                        continue
+                    u, w = U[k0], (None if Wearth is None else Wearth[k0])
+                    sol = solve_ivp(lambda tt, xx: rhs(xx, u, w), (t[k0], t[k1]), x, t_eval=t[k0:k1 + 1], **kw)
+                    if not sol.success:
+                        raise ModelError(f"integration failed at t = {sol.t[-1]:.4g} s: {sol.message}")
+                    nfev += sol.nfev
+                    X[k0:k1 + 1] = sol.y.T
+                    x = sol.y[:, -1]
+            else:
+                def lookup(tt):
+                    k = min(max(int(np.searchsorted(t, tt, side="right")) - 1, 0), N - 1)
+                    return k
+
+                if callables:
+                    def fun(tt, xx):
+                        k = lookup(tt)
+                        u = U[k].copy()
+                        for key, f in callables.items():
+                            if key in names:
+                                u[names.index(key)] = u_trim[names.index(key)] + float(f(tt))
+                        ww = None if Wearth is None else Wearth[k]
+                        return rhs(xx, u, ww)
+                else:
+                    def fun(tt, xx):
+                        k = lookup(tt)
+                        return rhs(xx, U[k], None if Wearth is None else Wearth[k])
+                sol = solve_ivp(fun, (t[0], t[-1]), X0, t_eval=t, **kw)
                 if not sol.success:
                     raise ModelError(f"integration failed at t = {sol.t[-1]:.4g} s: {sol.message}")
-                nfev += sol.nfev
-                X[k0:k1 + 1] = sol.y.T
-                x = sol.y[:, -1]
-        else:
-            def lookup(tt):
-                k = min(max(int(np.searchsorted(t, tt, side="right")) - 1, 0), N - 1)
-                return k
+                nfev = sol.nfev
+                X = sol.y.T
+        return X, nfev
 
-            if callables:
-                def fun(tt, xx):
-                    k = lookup(tt)
-                    u = U[k].copy()
-                    for key, f in callables.items():
-                        if key in names:
-                            u[names.index(key)] = u_trim[names.index(key)] + float(f(tt))
-                    ww = None if Wearth is None else Wearth[k]
-                    return rhs(xx, u, ww)
-            else:
-                def fun(tt, xx):
-                    k = lookup(tt)
-                    return rhs(xx, U[k], None if Wearth is None else Wearth[k])
-            sol = solve_ivp(fun, (t[0], t[-1]), X0, t_eval=t, **kw)
-            if not sol.success:
-                raise ModelError(f"integration failed at t = {sol.t[-1]:.4g} s: {sol.message}")
-            nfev = sol.nfev
-            X = sol.y.T
+    with np.errstate(all="ignore"):     # a state that leaves the finite numbers is refused below
+        X, nfev = integrate()
+    bad = ~np.all(np.isfinite(X), axis=1)
+    if np.any(bad):
+        k = int(np.argmax(bad))
+        raise ModelError(f"{model.source or model.name}, condition '{model.condition_name}': the nonlinear "
+                         f"simulation left the finite numbers at t = {t[k]:.4g} s (inputs or initial "
+                         f"state far outside what the model can fly)")
     wall = time.perf_counter() - t0
     meta = {"trim": point, "method": method, "form": form, "nfev": int(nfev), "wall_time_s": wall,
             "real_time_factor": (t[-1] - t[0]) / wall if wall > 0 else math.inf, "nonlinear": True,

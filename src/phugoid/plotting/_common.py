@@ -21,7 +21,7 @@ LABELS = {
     "v_wind": "Lateral wind v_w", "beta_wind": "Wind sideslip β_w",
 }
 
-#: Short titles (seed 003 style) for the grid panels.
+#: Short titles (Gehlot et al. (2019) style) for the grid panels.
 TITLES = {
     "alpha": "Alpha vs time", "u": "Velocity vs time", "V": "Velocity vs time",
     "theta": "Theta vs time", "elevator": "Elevator deflection vs time",

@@ -13,7 +13,7 @@ import numpy as np
 from phugoid.errors import PhugoidError
 from phugoid.units import FT
 from phugoid.plotting._common import new_figure
-from phugoid.qualities.mil_f_8785c import limits
+from phugoid.qualities import limits
 
 __all__ = ["envelope_plot", "cap_chart", "dutch_roll_chart", "ENVELOPE_MODES"]
 

@@ -1,4 +1,4 @@
-"""Time-history figures: the seed 003 grid and overlays of several responses."""
+"""Time-history figures: the Gehlot et al. (2019) grid and overlays of several responses."""
 from __future__ import annotations
 
 import math
@@ -8,8 +8,8 @@ import numpy as np
 from phugoid.errors import PhugoidError
 from phugoid.plotting._common import TITLES, display_units, new_figure, variable_label
 
-#: Seed 003's four panels (alpha, u, theta, elevator).
-SEED003_VARIABLES = ("alpha", "u", "theta", "elevator")
+#: Gehlot et al. (2019)'s four panels (alpha, u, theta, elevator).
+B747_STUDY_VARIABLES = ("alpha", "u", "theta", "elevator")
 
 _COLORS = {"alpha": "tab:red", "u": "tab:green", "V": "tab:green", "theta": "tab:blue",
            "elevator": "tab:purple"}
@@ -39,7 +39,7 @@ def _grid(n, ncols):
 
 def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int = 2,
                       title: str | None = None, figsize=None, t_range=None):
-    """A grid of time histories, one variable per panel (seed 003's layout by default).
+    """A grid of time histories, one variable per panel (Gehlot et al. (2019)'s layout by default).
 
     Parameters
     ----------
@@ -65,11 +65,11 @@ def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int 
 
     Notes
     -----
-    Seed 003 (Appendix A, ``subplot(221)`` ... ``subplot(224)``) shows alpha
+    Gehlot et al. (2019) (Appendix A, ``subplot(221)`` ... ``subplot(224)``) shows alpha
     [deg], velocity [ft/s], theta [deg] and elevator [deg] against time.
     """
     strict = variables is not None
-    names = _resolve(history, SEED003_VARIABLES if variables is None else tuple(variables), strict=strict)
+    names = _resolve(history, B747_STUDY_VARIABLES if variables is None else tuple(variables), strict=strict)
     if not names:
         raise PhugoidError("nothing to plot: none of the variables is in the time history")
     nrows, ncols = _grid(len(names), ncols)
@@ -128,7 +128,7 @@ def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", n
 
     Notes
     -----
-    Stengel (seed 000), "Comparison of bizjet fourth- and second-order model
+    Stengel (Stengel (2012)), "Comparison of bizjet fourth- and second-order model
     responses": the 4th-order response and the 2nd-order approximations
     plotted together on the phugoid (0-100 s) and short-period (0-6 s) scales.
     """

@@ -4,23 +4,28 @@
 >>> doc = build_report("xv5a")                                  # doctest: +SKIP
 >>> write_report(doc, "xv5a.html")                              # doctest: +SKIP
 
-:func:`build_report` gathers the aircraft data and its sources; per flight
-condition the trim, the mode tables, the approximations and their errors,
-the main transfer functions, the responses to the standard manoeuvres, the
-pole map and the MIL-F-8785C verdicts; a flying-qualities summary with
-charts; envelope sweeps when there are several conditions; and the validity
-notes.  A section whose module or data is missing becomes a note.
-:func:`write_report` renders and writes atomically.
+:func:`build_report` (:mod:`phugoid.report.build`) gathers the aircraft data
+and its sources; per flight condition the trim, the mode tables, the
+approximations and their errors, the main transfer functions, the responses
+to the standard manoeuvres, the pole map and the MIL-F-8785C verdicts; a
+flying-qualities summary with charts; envelope sweeps when there are several
+conditions; and the validity notes.  A section whose module or data is
+missing becomes a note.  :func:`render` turns the
+:class:`~phugoid.report.document.Document` into text through the jinja2
+templates of ``phugoid/report/templates`` (:mod:`~phugoid.report.html`,
+:mod:`~phugoid.report.markdown`); :func:`write_report` renders and writes
+atomically, with the output checks of :mod:`phugoid.io.outputs`.
 """
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 from phugoid.errors import DataError
-from phugoid.report.build import build_report, envelope_grid
+from phugoid.io.outputs import OutputFiles, check_output
+from phugoid.report.build import build_report
 from phugoid.report.document import Document, Figure, Note, Paragraph, Pre, Section, Table
+from phugoid.report.envelope import envelope_grid
 from phugoid.report.html import to_html
 from phugoid.report.markdown import to_markdown
 
@@ -33,44 +38,42 @@ FORMATS = ("html", "markdown")
 def render(doc: Document, *, format: str = "html") -> str:  # noqa: A002
     """The document as text: ``"html"`` (self-contained page) or ``"markdown"``."""
     if format == "html":
-
         return to_html(doc)
     if format == "markdown":
-
         return to_markdown(doc)
     raise DataError(f"unknown report format {format!r}; expected 'html' or 'markdown'")
 
 
-def _same_file(a: Path, b: Path) -> bool:
-    try:
-        if a.exists() and b.exists():
-            return os.path.samefile(a, b)
-    except OSError:
-        pass
-    return a.resolve() == b.resolve()
+def _inputs(protect):
+    return [("aircraft file", q) for q in protect if q]
 
 
 def check_output_path(out, *, protect=()) -> Path:
-    """The path a report may be written to, or a :class:`~phugoid.errors.DataError` saying why not.
+    """The file a report may be written to, or a :class:`~phugoid.errors.DataError` saying why not.
+
+    The checks of :func:`phugoid.io.outputs.check_output` (not a directory,
+    an existing directory, a file name the file system accepts, not a
+    device, FIFO or socket, not a protected file), and a trial temporary
+    file beside it, removed at once, so that a directory that cannot be
+    written in (``/proc``, a read-only mount) is reported before the work.
 
     Parameters
     ----------
     out : str or path-like
-        Output file.
+        Output file.  A symbolic link is followed: the file returned is its
+        target.
     protect : sequence of path-like
         Files that must not be overwritten (the aircraft file).
+
+    Returns
+    -------
+    Path
+        The file that :func:`write_report` will replace or create.
     """
-    text = os.fspath(out)
-    p = Path(text)
-    if not text or text.endswith(("/", os.sep)) or p.is_dir():
-        raise DataError(f"--out '{text}' is a directory; give a file name such as report.html")
-    parent = p.parent if str(p.parent) else Path(".")
-    if not parent.is_dir():
-        raise DataError(f"--out '{text}': the directory '{parent}' does not exist")
-    for q in protect:
-        if q and _same_file(p, Path(q)):
-            raise DataError(f"--out '{text}' is the aircraft file itself; refusing to overwrite it")
-    return p
+    target = check_output(out, protect=_inputs(protect))
+    with OutputFiles(protect=_inputs(protect)) as files:
+        files.add(out)
+    return target
 
 
 def write_report(doc: Document, out, *, format: str = "html", protect=()) -> Path:  # noqa: A002
@@ -80,8 +83,10 @@ def write_report(doc: Document, out, *, format: str = "html", protect=()) -> Pat
     ----------
     doc : Document
     out : str or path-like
-        Output file; an existing report is replaced, a directory or a
-        protected file is refused.
+        Output file.  An existing regular file is replaced (keeping its
+        permissions); a symbolic link is followed, so its target is
+        replaced and the link stays; a directory, a device, FIFO or socket,
+        and a protected file are refused (:func:`check_output_path`).
     format : {"html", "markdown"}
     protect : sequence of path-like
         Files that must not be overwritten (e.g. the aircraft file).
@@ -89,25 +94,15 @@ def write_report(doc: Document, out, *, format: str = "html", protect=()) -> Pat
     Returns
     -------
     Path
-        The file written.
+        The file written (a link's target).
     """
-    p = check_output_path(out, protect=protect)
-    text = render(doc, format=format)
-    parent = p.parent if str(p.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+    target = check_output(out, protect=_inputs(protect))
+    with OutputFiles(protect=_inputs(protect)) as files:
+        tmp = files.add(out)
+        text = render(doc, format=format)
+        with open(tmp, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
             fh.flush()
             os.fsync(fh.fileno())
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(tmp, 0o666 & ~mask)
-        os.replace(tmp, p)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    return p
+        files.commit()
+    return target

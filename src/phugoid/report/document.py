@@ -1,7 +1,8 @@
 """The report as data: sections of paragraphs, tables, figures and notes.
 
-:mod:`phugoid.report.build` fills a :class:`Document`; :mod:`~phugoid.report.html`
-and :mod:`~phugoid.report.markdown` render it.  Nothing here computes.
+:mod:`phugoid.report.build` fills a :class:`Document` from the section modules;
+:mod:`~phugoid.report.html` and :mod:`~phugoid.report.markdown` render it through the
+jinja2 templates of ``phugoid/report/templates``.  Nothing here computes.
 """
 from __future__ import annotations
 

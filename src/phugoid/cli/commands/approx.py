@@ -1,4 +1,4 @@
-"""`phugoid approx`: approximate modes against the exact ones (seed 003 Tables 4.1-4.3)."""
+"""`phugoid approx`: approximate modes against the exact ones (Gehlot et al. (2019) Tables 4.1-4.3)."""
 from __future__ import annotations
 
 from phugoid.cli.commands._analysis import add_common, check_axes, load

@@ -17,7 +17,9 @@ def add_arguments(p):
     p.add_argument("--format", choices=("table", "json", "csv"), default="table")
     p.add_argument("--lon-form", default="napolitano",
                    help="longitudinal model form: napolitano, stability, body, hybrid, sixth, matrix")
-    p.add_argument("--lat-form", default="beta", help="lateral model form: beta, v, fifth, matrix")
+    p.add_argument("--lat-form", default=None,
+                   help="lateral model form: beta, v, fifth, matrix (default beta; fifth when a given matrix "
+                        "couples the heading psi into the other states)")
     p.add_argument("--free", action="append", choices=("elevator", "rudder", "aileron"), default=None,
                    metavar="SURFACE",
                    help="free a control surface on its hinge: elevator, rudder or aileron (repeatable); "
@@ -27,13 +29,13 @@ def add_arguments(p):
                         "to its rigid derivatives first")
 
 
-def analyse(aircraft, cond, axes="both", lon_form="napolitano", lat_form="beta", free=()):
+def analyse(aircraft, cond, axes="both", lon_form="napolitano", lat_form=None, free=()):
     """{"longitudinal": ModeTable, "lateral": ModeTable} (axes without data omitted).
 
     ``free``: control surfaces free on their hinges (``phugoid.linear.controls_free``).
     """
     from phugoid.linear.controls_free import free_lateral_model, free_longitudinal_model
-    from phugoid.linear.forms import lateral_model, longitudinal_model
+    from phugoid.linear.forms import default_lateral_form, lateral_model, longitudinal_model
     from phugoid.linear.modes import find_modes
     from phugoid.errors import ModelError
 
@@ -56,8 +58,9 @@ def analyse(aircraft, cond, axes="both", lon_form="napolitano", lat_form="beta",
             m = (free_longitudinal_model(aircraft, cond, form=lon_form) if lon_free
                  else longitudinal_model(aircraft, cond, form=lon_form))
         else:
-            m = (free_lateral_model(aircraft, cond, surfaces=lat_free, form=lat_form) if lat_free
-                 else lateral_model(aircraft, cond, form=lat_form))
+            form = lat_form or ("beta" if lat_free else default_lateral_form(aircraft, cond))
+            m = (free_lateral_model(aircraft, cond, surfaces=lat_free, form=form) if lat_free
+                 else lateral_model(aircraft, cond, form=form))
         res[ax] = find_modes(m)
     return res
 

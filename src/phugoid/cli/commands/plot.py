@@ -16,38 +16,40 @@ def add_arguments(p):
     p.add_argument("--axes", choices=("longitudinal", "lateral", "both"), default="both",
                    help="model axes (default: every axis the condition has)")
     p.add_argument("--lon-form", default="napolitano", help="longitudinal model form (default napolitano)")
-    p.add_argument("--lat-form", default="beta", help="lateral model form (default beta)")
+    p.add_argument("--lat-form", default=None, help="lateral model form (default beta; fifth when a given "
+                                                      "matrix couples the heading into the other states)")
     p.add_argument("--out", metavar="FILE", required=True, help="figure file (.png, .pdf, .svg)")
 
 
 def run(args) -> int:
     from phugoid import load_aircraft
-    from phugoid.errors import PhugoidError
     from phugoid.cli.commands.modes import analyse
-    from phugoid.cli.commands.simulate import protect_inputs, save_figure
+    from phugoid.cli.common import figure_format, save_figure
+    from phugoid.errors import PhugoidError
+    from phugoid.io.outputs import FIGURE_FORMATS, OutputFiles
 
-    protect_inputs([("--out", args.out)], [("aircraft file", args.aircraft)])
     ac = load_aircraft(args.aircraft)
-    if ac.path:
-        protect_inputs([("--out", args.out)], [("aircraft file", ac.path)])
-    cond = ac.condition(args.condition)
-    tables = analyse(ac, cond, args.axes, args.lon_form, args.lat_form)
-    if not tables:
-        raise PhugoidError(f"condition '{cond.name}' has no model data to plot")
-    title = f"{ac.name} {cond.name}" + (f": {cond.title}" if cond.title else "")
-    if args.kind == "poles":
-        from phugoid.plotting import pole_map_plot
+    with OutputFiles(protect=[("aircraft file", ac.path or None)]) as outputs:
+        tmp = outputs.add(args.out, flag="--out", formats=FIGURE_FORMATS)
+        cond = ac.condition(args.condition)
+        tables = analyse(ac, cond, args.axes, args.lon_form, args.lat_form)
+        if not tables:
+            raise PhugoidError(f"condition '{cond.name}' has no model data to plot")
+        title = f"{ac.name} {cond.name}" + (f": {cond.title}" if cond.title else "")
+        if args.kind == "poles":
+            from phugoid.plotting import pole_map_plot
 
-        tabs = list(tables.values())
-        fig = pole_map_plot(tabs, labels=list(tables), title=f"Poles, {title}", annotate="all")
-    else:
-        from phugoid.plotting import mode_shape_plot
+            tabs = list(tables.values())
+            fig = pole_map_plot(tabs, labels=list(tables), title=f"Poles, {title}", annotate="all")
+        else:
+            from phugoid.plotting import mode_shape_plot
 
-        if len(tables) > 1:
-            raise PhugoidError("mode shapes are drawn for one axis at a time: add --axes longitudinal "
-                               "or --axes lateral")
-        (table,) = tables.values()
-        fig = mode_shape_plot(table, title=f"Mode shapes, {title}")
-    save_figure(fig, args.out)
+            if len(tables) > 1:
+                raise PhugoidError("mode shapes are drawn for one axis at a time: add --axes longitudinal "
+                                   "or --axes lateral")
+            (table,) = tables.values()
+            fig = mode_shape_plot(table, title=f"Mode shapes, {title}")
+        save_figure(fig, tmp, fmt=figure_format(args.out))
+        outputs.commit()
     print(f"wrote {args.out}")
     return 0

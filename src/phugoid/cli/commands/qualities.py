@@ -17,7 +17,9 @@ DESCRIPTION = (
     "to the nearest Level-1 boundary (positive inside Level 1, in the criterion's unit) "
     "and the paragraph. Class and category come from the aircraft file unless given. "
     "Criteria marked * use limits not verified against the specification's text "
-    "(docs/flying-qualities.md)."
+    "(docs/flying-qualities.md). Verdicts of modes whose numbers the aircraft file marks as "
+    "resting on assumed data (its 'assumed' table) are shown as estimates: \"3 (estimate)\" "
+    "in the table, \"estimate\": true with its \"basis\" in JSON."
 )
 
 
@@ -84,7 +86,7 @@ def _round(x: Any) -> Any:
 
 
 def run(args) -> int:
-    from phugoid.qualities.mil_f_8785c import evaluate_modes, normalize_category, normalize_class
+    from phugoid.qualities import evaluate_modes, normalize_category, normalize_class
 
     aircraft = _api("load_aircraft")(args.aircraft)
     cond = _condition(aircraft, args.condition)
@@ -116,7 +118,8 @@ def run(args) -> int:
         notes.append(f"n/alpha not available ({' '.join(str(exc).split())})")
 
     report = evaluate_modes(*tables, aircraft_class=cls, category=cat, n_alpha=n_alpha,
-                            flight_phase=args.flight_phase, cap_form=args.cap_form)
+                            flight_phase=args.flight_phase, cap_form=args.cap_form,
+                            assumed=getattr(cond, "assumed", None))
     report = dataclasses.replace(report, notes=report.notes + tuple(notes))
 
     if args.format == "json":

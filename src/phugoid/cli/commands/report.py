@@ -1,4 +1,8 @@
-"""``phugoid report``: the whole dynamic-stability report of an aircraft in one file."""
+"""``phugoid report``: the whole dynamic-stability report of an aircraft in one file.
+
+:func:`phugoid.report.build_report` assembles it (:mod:`phugoid.report.build` lists each section
+and the module that builds it) and :func:`phugoid.report.write_report` writes it.
+"""
 from __future__ import annotations
 
 import sys
@@ -21,7 +25,11 @@ def add_arguments(p) -> None:
                    help="built-in aircraft name (see `phugoid list`) or path to a .toml file")
     p.add_argument("--condition", "-c", metavar="NAME", help="one flight condition")
     p.add_argument("--all", action="store_true", help="every condition of the aircraft")
-    p.add_argument("--out", "-o", metavar="FILE", required=True, help="output file, e.g. report.html")
+    p.add_argument("--out", "-o", metavar="FILE", required=True,
+                   help="output file, e.g. report.html. An existing regular file of that name is replaced "
+                        "(the report is written beside it and renamed over it when complete); a symbolic "
+                        "link is followed, so its target is replaced and the link stays; a directory, a "
+                        "device, FIFO or socket, and the aircraft file itself are refused")
     p.add_argument("--format", choices=("html", "markdown"),
                    help="output format (default: from the file name, .md = markdown, else html)")
     p.add_argument("--class", dest="aircraft_class", metavar="CLASS",
@@ -35,15 +43,15 @@ def add_arguments(p) -> None:
 
 def run(args) -> int:
     from phugoid import load_aircraft
-    from phugoid.qualities.mil_f_8785c import normalize_category, normalize_class
+    from phugoid.qualities import normalize_category, normalize_class
     from phugoid.report import build_report, check_output_path, write_report
-    from phugoid.envelope.sweep import StderrProgress
+    from phugoid.envelope.progress import StderrProgress
     from phugoid.cli.common import selected_conditions
 
     fmt = args.format or ("markdown" if str(args.out).lower().endswith((".md", ".markdown")) else "html")
     ac = load_aircraft(args.aircraft)
     protect = [ac.path] if ac.path else []
-    check_output_path(args.out, protect=protect)     # fail before the work
+    check_output_path(args.out, protect=protect)     # fail before the work (also /proc, a read-only folder)
     if args.aircraft_class:
         normalize_class(args.aircraft_class)
     if args.category:

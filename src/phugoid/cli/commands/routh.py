@@ -24,9 +24,9 @@ def run(args) -> int:
     n = len(res.coefficients) - 1
     print(f"{ac.name} / {cond.name}: {args.axes} characteristic equation (monic)")
     print("  " + " ".join(f"{c:+.6g} s^{n - k}" if n - k else f"{c:+.6g}" for k, c in enumerate(res.coefficients)))
-    if ce.seed003 is not None:
-        print("  seed 003 form (times A1 = V - Z_alphadot): "
-              + ", ".join(f"{k} = {v:.6g}" for k, v in zip("ABCDE", ce.seed003)))
+    if ce.cramer_quartic is not None:
+        print("  Gehlot et al. (2019) form (times A1 = V - Z_alphadot): "
+              + ", ".join(f"{k} = {v:.6g}" for k, v in zip("ABCDE", ce.cramer_quartic)))
     print("Routh array:")
     for k, row in enumerate(res.array):
         print(f"  s^{n - k:<2} " + "  ".join(f"{x:12.6g}" for x in row))

@@ -5,10 +5,10 @@ import math
 import sys
 from pathlib import Path
 
-from phugoid.cli.common import add_aircraft_args
+from phugoid.cli.common import add_aircraft_args, figure_format, finite_float, save_figure
 
 NAME = "simulate"
-HELP = "time response to an input (doublet, step, seed 003 manoeuvre, CSV file, wind) or initial condition"
+HELP = "time response to an input (doublet, step, Gehlot et al. (2019) manoeuvre, CSV file, wind) or initial condition"
 DESCRIPTION = (
     "Simulate the linear model of an aircraft at a flight condition (exact zero-order hold) and write "
     "the time history as CSV (--out) and/or a figure (--plot). Angles on the command line and in the "
@@ -25,9 +25,9 @@ def add_arguments(p):
     src = p.add_argument_group("input (one of)")
     src.add_argument("--input", choices=SHAPES, help="input shape on --control")
     src.add_argument("--maneuver", metavar="NAME",
-                     help="seed 003 elevator manoeuvre: seed003-1 (single doublet impulse), seed003-2 "
-                          "(multiple doublet impulses), seed003-3 (single doublet), seed003-4 (multiple "
-                          "doublets), seed003-5 (custom sequence); 0-300 s at 0.025 s")
+                     help="Gehlot et al. (2019) elevator manoeuvre: b747-study-1 (single doublet impulse), b747-study-2 "
+                          "(multiple doublet impulses), b747-study-3 (single doublet), b747-study-4 (multiple "
+                          "doublets), b747-study-5 (custom sequence); 0-300 s at 0.025 s")
     src.add_argument("--input-csv", metavar="FILE",
                      help="user input from a CSV file of time [s], value rows (header such as t_s,de_deg)")
     src.add_argument("--x0", metavar="STATE=VALUE", action="append", default=[],
@@ -37,27 +37,30 @@ def add_arguments(p):
                      help="channel: elevator, throttle, stabilizer, aileron, rudder, or a wind "
                           "(u_wind, w_wind, alpha_wind, v_wind, beta_wind); default elevator "
                           "(aileron for --axes lateral)")
-    shp.add_argument("--amplitude-deg", type=float, metavar="DEG", help="amplitude of an angle input [deg]")
-    shp.add_argument("--amplitude", type=float, metavar="A",
+    shp.add_argument("--amplitude-deg", type=finite_float, metavar="DEG", help="amplitude of an angle input [deg]")
+    shp.add_argument("--amplitude", type=finite_float, metavar="A",
                      help="amplitude of a non-angle input (wind speed in m/s or ft/s per --units, throttle)")
-    shp.add_argument("--start", type=float, default=1.0, metavar="S", help="start time [s] (default 1)")
-    shp.add_argument("--width", type=float, default=1.0, metavar="S",
+    shp.add_argument("--start", type=finite_float, default=1.0, metavar="S", help="start time [s] (default 1)")
+    shp.add_argument("--width", type=finite_float, default=1.0, metavar="S",
                      help="pulse width, doublet half-width, 3-2-1-1 unit [s] (default 1)")
-    shp.add_argument("--duration", type=float, default=None, metavar="S", help="chirp or ramp duration [s]")
-    shp.add_argument("--f0-hz", type=float, default=0.05, help="chirp start frequency [Hz] (default 0.05)")
-    shp.add_argument("--f1-hz", type=float, default=2.0, help="chirp end frequency [Hz] (default 2)")
+    shp.add_argument("--duration", type=finite_float, default=None, metavar="S", help="chirp or ramp duration [s]")
+    shp.add_argument("--f0-hz", type=finite_float, default=0.05, help="chirp start frequency [Hz] (default 0.05)")
+    shp.add_argument("--f1-hz", type=finite_float, default=2.0, help="chirp end frequency [Hz] (default 2)")
     shp.add_argument("--csv-column", metavar="COL", help="value column of --input-csv (default: the second)")
     shp.add_argument("--csv-unit", metavar="UNIT",
                      help="unit of the --input-csv values if its header has none (deg, rad, mps, ftps)")
     sim = p.add_argument_group("simulation and output")
     sim.add_argument("--axes", choices=("longitudinal", "lateral"), help="model axes (default from --control)")
     sim.add_argument("--form", help="model form (napolitano, stability, body, hybrid; beta, v)")
-    sim.add_argument("--t-end", type=float, default=None, metavar="S", help="end time [s] (default 100)")
-    sim.add_argument("--dt", type=float, default=None, metavar="S", help="time step [s] (default 0.025)")
-    sim.add_argument("--nz-x", type=float, default=None, metavar="X",
+    sim.add_argument("--t-end", type=finite_float, default=None, metavar="S", help="end time [s] (default 100)")
+    sim.add_argument("--dt", type=finite_float, default=None, metavar="S", help="time step [s] (default 0.025)")
+    sim.add_argument("--nz-x", type=finite_float, default=None, metavar="X",
                      help="also give n_z at X ahead of the c.g. (m or ft per --units)")
     sim.add_argument("--units", choices=("SI", "imperial"), default="SI", help="speeds and lengths in the output")
-    sim.add_argument("--out", metavar="FILE", help="write the time history as CSV ('-' for standard output)")
+    sim.add_argument("--out", metavar="FILE",
+                     help="write the time history as CSV ('-' for standard output); an existing file of that "
+                          "name is replaced once every output is ready, a link is followed, input files are never "
+                          "overwritten")
     sim.add_argument("--plot", metavar="FILE", help="save a time-history figure (.png, .pdf, .svg)")
     sim.add_argument("--nonlinear", action="store_true",
                      help="simulate the nonlinear equations of motion (trimmed at the condition) instead of the linear model")
@@ -65,27 +68,6 @@ def add_arguments(p):
                      help="integrator for --nonlinear (scipy solve_ivp methods, or fixed-step RK4; default RK45)")
     sim.add_argument("--backend", choices=("auto", "numba", "numpy"), default="auto",
                      help="recursion backend (default auto: numpy for one run)")
-
-
-def _same_file(a: Path, b: Path) -> bool:
-    try:
-        return a.resolve() == b.resolve() or (a.exists() and b.exists() and a.samefile(b))
-    except OSError:
-        return False
-
-
-def protect_inputs(outputs, inputs):
-    """Refuse to write over a file the user gave as input (aircraft file, input CSV)."""
-    from phugoid.errors import PhugoidError
-
-    outs = [(flag, Path(o)) for flag, o in outputs if o and o != "-"]
-    for flag, o in outs:
-        for what, i in inputs:
-            if i and Path(i).exists() and _same_file(o, Path(i)):
-                raise PhugoidError(f"{flag} {o} is the {what}; refusing to overwrite an input file, "
-                                   f"choose another output name")
-    if len(outs) == 2 and _same_file(outs[0][1], outs[1][1]):
-        raise PhugoidError(f"{outs[0][0]} and {outs[1][0]} name the same file {outs[0][1]}")
 
 
 def _speed_factor(units):
@@ -124,8 +106,8 @@ def build_inputs(args, model, t):
     control = args.control or ("aileron" if model.axes == "lateral" else "elevator")
     if args.maneuver is not None:
         if control != "elevator":
-            raise PhugoidError("the seed 003 manoeuvres are elevator inputs; drop --control")
-        _, de = I.seed003_maneuver(args.maneuver)
+            raise PhugoidError("the Gehlot et al. (2019) manoeuvres are elevator inputs; drop --control")
+        _, de = I.b747_study_maneuver(args.maneuver)
         return {"elevator": de[:t.size]}, "elevator"
     if args.input_csv is not None:
         from phugoid.io.inputs_csv import read_input_csv
@@ -148,12 +130,22 @@ def build_inputs(args, model, t):
     if unit == "rad":
         if args.amplitude_deg is None:
             raise PhugoidError(f"--input {args.input} on {control} needs --amplitude-deg")
+        if not abs(args.amplitude_deg) <= 90.0:
+            raise PhugoidError(f"--amplitude-deg {args.amplitude_deg:g}: a linear model describes small "
+                               f"perturbations; give at most 90 deg")
         amp = math.radians(args.amplitude_deg)
     else:
         if args.amplitude is None:
             raise PhugoidError(f"--input {args.input} on {control} [{unit}] needs --amplitude "
                                f"(not --amplitude-deg)")
         amp = _to_si(args.amplitude, unit, args.units, "--amplitude")
+        V0 = float(model.V0)
+        if unit == "m/s" and math.isfinite(V0) and not abs(amp) <= V0:
+            raise PhugoidError(f"--amplitude {args.amplitude:g}: a linear model describes small perturbations; "
+                               f"a speed input must be smaller than the airspeed ({V0:.4g} m/s)")
+        if unit not in ("m/s",) and not abs(amp) <= 100.0:
+            raise PhugoidError(f"--amplitude {args.amplitude:g} [{unit}]: too large for a small-perturbation "
+                               f"model (at most 100)")
     dur = args.duration if args.duration is not None else max(t[-1] - args.start, args.width)
     params = {"amplitude": amp, "area": amp * args.width, "start": args.start, "width": args.width,
               "unit": args.width, "duration": dur, "f0_hz": args.f0_hz, "f1_hz": args.f1_hz}
@@ -173,6 +165,8 @@ def _x0(args, model):
             v = float(val)
         except ValueError:
             raise PhugoidError(f"--x0 {name}: '{val}' is not a number") from None
+        if not math.isfinite(v):
+            raise PhugoidError(f"--x0 {name}: expected a finite number, got '{val}'")
         x0[name.strip()] = _to_si(v, model.state_units[i], args.units, f"--x0 {name}")
     return x0
 
@@ -180,16 +174,16 @@ def _x0(args, model):
 def _time(args):
     import numpy as np
 
-    from phugoid.core.inputs import seed003_time
+    from phugoid.core.inputs import b747_study_time
     from phugoid.errors import PhugoidError
 
     if args.maneuver is not None:
         if args.dt is not None and abs(args.dt - 0.025) > 1e-12:
-            raise PhugoidError("the seed 003 manoeuvres are sampled at 0.025 s; drop --dt")
-        t = seed003_time()
+            raise PhugoidError("the Gehlot et al. (2019) manoeuvres are sampled at 0.025 s; drop --dt")
+        t = b747_study_time()
         if args.t_end is not None:
             if not 0 < args.t_end <= 300:
-                raise PhugoidError("--t-end must be in (0, 300] s for a seed 003 manoeuvre")
+                raise PhugoidError("--t-end must be in (0, 300] s for a Gehlot et al. (2019) manoeuvre")
             t = t[: int(round(args.t_end / 0.025)) + 1]
         return t
     dt = 0.025 if args.dt is None else args.dt
@@ -198,6 +192,9 @@ def _time(args):
         raise PhugoidError("--dt must be a positive time step [s]")
     if not (t_end > dt and math.isfinite(t_end)):
         raise PhugoidError("--t-end must be larger than --dt [s]")
+    if not t_end / dt <= 5_000_000:
+        raise PhugoidError(f"--t-end {t_end:.4g} s at --dt {dt:.4g} s is {t_end / dt:.3g} samples, too many "
+                           f"(at most 5e6); raise --dt or lower --t-end")
     n = int(math.floor(t_end / dt + 1e-9))
     if n > 5_000_000:
         raise PhugoidError(f"{n + 1} samples is too many; raise --dt or lower --t-end")
@@ -220,8 +217,12 @@ def summary_lines(th, units):
 
 
 def run(args) -> int:
+    import numpy as np
+
     from phugoid import load_aircraft
-    from phugoid.errors import PhugoidError
+    from phugoid.core.inputs import maneuver_name
+    from phugoid.errors import ModelError, PhugoidError
+    from phugoid.io.outputs import FIGURE_FORMATS, OutputFiles
     from phugoid.linear.response import simulate_linear
 
     sources = [s for s in ("input", "maneuver", "input_csv") if getattr(args, s) is not None]
@@ -229,72 +230,67 @@ def run(args) -> int:
         raise PhugoidError("give one of --input, --maneuver, --input-csv")
     if not sources and not args.x0:
         raise PhugoidError("nothing to simulate: give --input, --maneuver, --input-csv or --x0")
-    protect_inputs([("--out", args.out), ("--plot", args.plot)],
-                   [("aircraft file", args.aircraft), ("input CSV file", args.input_csv)])
     ac = load_aircraft(args.aircraft)
-    if ac.path:
-        protect_inputs([("--out", args.out), ("--plot", args.plot)], [("aircraft file", ac.path)])
-    cond = ac.condition(args.condition)
-    axes = args.axes or ("lateral" if (args.control in _LATERAL) else "longitudinal")
-    if args.maneuver is not None and axes == "lateral":
-        raise PhugoidError("the seed 003 manoeuvres are longitudinal (elevator)")
-    model = _model(ac, cond, axes, args.form)
-    t = _time(args)
-    inputs, control = build_inputs(args, model, t)
-    nz_x = None if args.nz_x is None else args.nz_x * _speed_factor(args.units)
-    label = f"{ac.name} {cond.name}" + (f", {args.maneuver}" if args.maneuver else
-                                         f", {args.input} on {control}" if args.input else
-                                         f", {Path(args.input_csv).name}" if args.input_csv else ", initial condition")
-    if args.nonlinear:
-        from phugoid.nonlinear.simulate import simulate_nonlinear
+    protect = [("aircraft file", ac.path or None), ("input CSV file", args.input_csv)]
+    with OutputFiles(protect=protect) as outputs:
+        # every output is checked (and its temporary file made) before any work is done
+        csv_tmp = outputs.add(args.out, flag="--out") if args.out and args.out != "-" else None
+        plot_tmp = outputs.add(args.plot, flag="--plot", formats=FIGURE_FORMATS) if args.plot else None
+        cond = ac.condition(args.condition)
+        axes = args.axes or ("lateral" if (args.control in _LATERAL) else "longitudinal")
+        if args.maneuver is not None and axes == "lateral":
+            raise PhugoidError("the Boeing 747 study's manoeuvres are longitudinal (elevator)")
+        model = _model(ac, cond, axes, args.form)
+        t = _time(args)
+        inputs, control = build_inputs(args, model, t)
+        nz_x = None if args.nz_x is None else args.nz_x * _speed_factor(args.units)
+        label = f"{ac.name} {cond.name}" + (f", {maneuver_name(args.maneuver)}" if args.maneuver else
+                                             f", {args.input} on {control}" if args.input else
+                                             f", {Path(args.input_csv).name}" if args.input_csv else
+                                             ", initial condition")
+        if args.nonlinear:
+            from phugoid.nonlinear.simulate import simulate_nonlinear
 
-        if axes == "lateral":
-            raise PhugoidError("--nonlinear simulates the longitudinal equations here; drop --axes lateral")
-        th = simulate_nonlinear(ac, cond, t, inputs, method=args.method, x0=_x0(args, model) or None,
-                                name=label + f", nonlinear {args.method}")
-    else:
-        th = simulate_linear(model, t, inputs, x0=_x0(args, model) or None, nz_x=nz_x,
-                             gamma0=float(getattr(cond, "gamma0", 0.0) or 0.0), backend=args.backend, name=label)
-
+            if axes == "lateral":
+                raise PhugoidError("--nonlinear simulates the longitudinal equations here; drop --axes lateral")
+            th = simulate_nonlinear(ac, cond, t, inputs, method=args.method, x0=_x0(args, model) or None,
+                                    name=label + f", nonlinear {args.method}")
+        else:
+            th = simulate_linear(model, t, inputs, x0=_x0(args, model) or None, nz_x=nz_x,
+                                 gamma0=float(getattr(cond, "gamma0", 0.0) or 0.0), backend=args.backend,
+                                 name=label)
+        bad = [n for n in th.names if not np.all(np.isfinite(th.get(n)))]
+        if bad:
+            raise ModelError(f"the response of {bad[0]} overflows (not finite); the input or initial "
+                             f"condition is too large for the model (nothing written)")
+        if plot_tmp is not None:
+            if axes == "lateral":
+                variables = ["beta", "p", "r", "phi"] + [c for c in (control,) if c]
+            else:
+                variables = None if control in (None, "elevator") else ["alpha", "u", "theta", control]
+            if variables is not None:
+                variables = [v for v in variables if v in th]
+            fig = th.plot(variables=variables, units=args.units, ncols=2 if axes != "lateral" else 3)
+            save_figure(fig, plot_tmp, fmt=figure_format(args.plot))
+        if csv_tmp is not None:
+            try:
+                th.to_csv(csv_tmp, units=args.units)
+            except OSError as exc:
+                raise PhugoidError(f"cannot write {args.out}: {exc.strerror}") from None
+        outputs.commit()   # all files written: now they replace the targets, together
     if args.out == "-":
         import io
-
-        import numpy as np
 
         cols = th.columns(args.units)
         buf = io.StringIO()
         buf.write(",".join(cols) + "\n")
         np.savetxt(buf, np.column_stack(list(cols.values())), delimiter=",", fmt="%.10g")
         sys.stdout.write(buf.getvalue())
-    else:
-        if args.out:
-            try:
-                th.to_csv(args.out, units=args.units)
-            except OSError as exc:
-                raise PhugoidError(f"cannot write {args.out}: {exc.strerror}") from None
-        print("\n".join(summary_lines(th, args.units)))
-        if args.out:
-            print(f"wrote {args.out} ({th.t.size} rows: {', '.join(th.columns(args.units))})")
+        return 0
+    lines = summary_lines(th, args.units)
+    if args.out:
+        lines.append(f"wrote {args.out} ({th.t.size} rows: {', '.join(th.columns(args.units))})")
     if args.plot:
-        if axes == "lateral":
-            variables = ["beta", "p", "r", "phi"] + [c for c in (control,) if c]
-        else:
-            variables = None if control in (None, "elevator") else ["alpha", "u", "theta", control]
-        if variables is not None:
-            variables = [v for v in variables if v in th]
-        fig = th.plot(variables=variables, units=args.units, ncols=2 if axes != "lateral" else 3)
-        save_figure(fig, args.plot)
-        if args.out != "-":
-            print(f"wrote {args.plot}")
+        lines.append(f"wrote {args.plot}")
+    print("\n".join(lines))
     return 0
-
-
-def save_figure(fig, path):
-    from phugoid.errors import PhugoidError
-
-    try:
-        fig.savefig(path, dpi=110)
-    except OSError as exc:
-        raise PhugoidError(f"cannot write {path}: {exc.strerror or exc}") from None
-    except ValueError as exc:
-        raise PhugoidError(f"cannot save figure {path}: {exc}") from None

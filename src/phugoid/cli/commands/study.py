@@ -1,4 +1,4 @@
-"""`phugoid study`: modes against airspeed, altitude, mass, inertia or c.g. (seed 000's fighter tables)."""
+"""`phugoid study`: modes against airspeed, altitude, mass, inertia or c.g. (Stengel (2012)'s fighter tables)."""
 from __future__ import annotations
 
 from phugoid.cli.commands._analysis import add_common, check_axes, load
@@ -22,28 +22,27 @@ def add_arguments(p):
 
 
 def run(args) -> int:
+    from phugoid.cli.common import dumps, figure_format, save_figure
     from phugoid.envelope.study import parameter_study, parse_range
-    from phugoid.cli.common import dumps
+    from phugoid.io.outputs import FIGURE_FORMATS, OutputFiles
 
     ac, cond = load(args)
     v1 = parse_range(args.vary)
-    v2 = parse_range(args.vary2) if args.vary2 else None
-    if args.plot:
-        from phugoid.cli.commands.simulate import protect_inputs
+    v2 = parse_range(args.vary2, option="--vary2") if args.vary2 else None
+    with OutputFiles(protect=[("aircraft file", ac.path or None)]) as outputs:
+        tmp = outputs.add(args.plot, flag="--plot", formats=FIGURE_FORMATS) if args.plot else None
+        res = parameter_study(ac, cond, vary=v1, vary2=v2, axes=check_axes(args.axes), hold=args.hold)
+        if tmp is not None:
+            from phugoid.plotting.loci import loci_plot
 
-        protect_inputs([("--plot", args.plot)], [("aircraft file", ac.path or args.aircraft)])
-    res = parameter_study(ac, cond, vary=v1, vary2=v2, axes=check_axes(args.axes), hold=args.hold)
+            save_figure(loci_plot(res), tmp, fmt=figure_format(args.plot))
+        outputs.commit()
     if args.format == "json":
         d = {"aircraft": ac.name, "condition": cond.name}
         d.update(res.to_dict())
         print(dumps(d))
     else:
         print(res.to_text())
-    if args.plot:
-        from phugoid.plotting.loci import loci_plot
-        from phugoid.cli.commands.simulate import save_figure
-
-        save_figure(loci_plot(res), args.plot)
-        if args.format != "json":
+        if args.plot:
             print(f"wrote {args.plot}")
     return 0

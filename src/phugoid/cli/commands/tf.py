@@ -14,7 +14,7 @@ def add_arguments(p):
     p.add_argument("--output", "-y", default="all", help="output name, or 'all' (default)")
     p.add_argument("--input", "-u", default="all", help="input name, or 'all' (default)")
     p.add_argument("--cramer", action="store_true",
-                   help="also show seed 003's closed-form (Cramer's rule) coefficients (longitudinal, table format)")
+                   help="also show Gehlot et al. (2019)'s closed-form (Cramer's rule) coefficients (longitudinal, table format)")
     p.add_argument("--script-typos", action="store_true",
                    help="with --cramer: reproduce the seed-003 script's typos")
 
@@ -48,23 +48,23 @@ def run(args) -> int:
     print(head)
     print("=" * len(head))
     print("D(s) = " + " ".join(f"{c:+.6g}" for c in ce.coefficients) + "  (monic, highest power first)")
-    if ce.seed003 is not None:
-        print("seed 003 quartic A..E = " + ", ".join(f"{v:.6g}" for v in ce.seed003) + "  (A = V - Z_alphadot [m/s])")
+    if ce.cramer_quartic is not None:
+        print("Gehlot et al. (2019) quartic A..E = " + ", ".join(f"{v:.6g}" for v in ce.cramer_quartic) + "  (A = V - Z_alphadot [m/s])")
     for t in tfs:
         print()
         print(f"{t.output}/{t.input}  [{t.units['gain']}]")
         print("  N(s) = " + " ".join(f"{c:+.6g}" for c in t.numerator))
         print(f"  = {t.factored()}")
         print("  zeros: " + (", ".join(f"{z.real:.5g}{z.imag:+.5g}j" for z in t.zeros) or "none"))
-        print(f"  high-frequency gain {t.gain:.6g} (relative degree {t.relative_degree}); DC gain {t.dc_gain:.6g}")
+        print(f"  high-frequency gain {t.gain:.6g} (relative degree {t.relative_degree}); DC gain {t.dc_gain_text()}")
     if args.cramer:
         if axes != "longitudinal":
-            raise ModelError("--cramer applies to the longitudinal axes only (seed 003)")
+            raise ModelError("--cramer applies to the longitudinal axes only (Gehlot et al. (2019))")
         ins = [i for i in inputs if not i.startswith("wind_")]
         for i in ins:
             c = cramer_transfer_functions(ac, cond, input=i, script_typos=args.script_typos)
             print()
-            print(f"seed 003 closed form (Cramer's rule), input {i}"
+            print(f"Gehlot et al. (2019) closed form (Cramer's rule), input {i}"
                   + (" [with the script's typos]" if args.script_typos else "") + ", not normalised:")
             for k in ("den", "u", "alpha", "theta"):
                 print(f"  {k:<6} " + " ".join(f"{x:+.6g}" for x in c[k]))

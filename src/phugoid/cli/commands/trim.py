@@ -1,9 +1,16 @@
-"""`phugoid trim`: trim the nonlinear model (level flight, climb or descent, coordinated turn)."""
+"""`phugoid trim`: trim the nonlinear model (level flight, climb or descent, coordinated turn).
+
+The trim is :func:`phugoid.nonlinear.trim.trim` (the trim-error cost and its
+least-squares solution); the equations it balances are those of
+:mod:`phugoid.core.eom`, with the forces of :mod:`phugoid.nonlinear.model`.
+"""
 from __future__ import annotations
 
 import math
+import sys
+import warnings
 
-from phugoid.cli.common import add_aircraft_args, dumps
+from phugoid.cli.common import add_aircraft_args, dumps, finite_float
 
 NAME = "trim"
 HELP = "trim the nonlinear model: level flight, climb/descent at --gamma-deg, coordinated turn"
@@ -11,39 +18,72 @@ DESCRIPTION = (
     "Build the nonlinear model of the aircraft from the derivatives of a flight condition and trim it by "
     "least squares on the trim-error cost (Stengel): level flight by default, a steady climb or descent "
     "with --gamma-deg, a steady coordinated turn with --turn-rate-degps. Prints controls, angle of "
-    "attack, pitch attitude, residual and iterations. Speed and altitude default to the condition's.")
+    "attack, pitch attitude, residual and iterations. Speed and altitude default to the condition's. "
+    "A trim that needs more throttle than --max-throttle (default 1: the thrust of the file condition) "
+    "is printed with a warning on its throttle line, or with --max-throttle-strict fails.")
+
+#: trim() argument -> the option that sets it, for the messages of a refused request
+OPTIONS = {"V": "--speed", "h": "--altitude", "gamma": "--gamma-deg", "turn_rate": "--turn-rate-degps",
+           "max_throttle": "--max-throttle"}
 
 
 def add_model_args(p):
     """Options shared by `trim` and `linearize`."""
     add_aircraft_args(p, all_flag=False)
-    p.add_argument("--gamma-deg", type=float, default=0.0, metavar="DEG",
-                   help="flight-path angle [deg] (positive climbing; default 0)")
-    p.add_argument("--turn-rate-degps", type=float, default=0.0, metavar="DEG_S",
+    p.add_argument("--gamma-deg", type=finite_float, default=0.0, metavar="DEG",
+                   help="flight-path angle [deg] (positive climbing, negative descending; -90 to 90; default 0)")
+    p.add_argument("--turn-rate-degps", type=finite_float, default=0.0, metavar="DEG_S",
                    help="turn rate [deg/s] for a steady coordinated turn (needs lateral derivatives)")
-    p.add_argument("--speed", type=float, default=None, metavar="V",
+    p.add_argument("--speed", type=finite_float, default=None, metavar="V",
                    help="true airspeed in --units (m/s or ft/s; default the condition's)")
-    p.add_argument("--altitude", type=float, default=None, metavar="H",
+    p.add_argument("--altitude", type=finite_float, default=None, metavar="H",
                    help="altitude in --units (m or ft; default the condition's)")
     p.add_argument("--units", choices=("SI", "imperial"), default="SI", help="units of --speed, --altitude")
     p.add_argument("--reference", choices=("condition", "zero"), default="condition",
                    help="expansion point of the coefficient build-up (default: the file condition)")
+    p.add_argument("--max-throttle", type=finite_float, default=1.0, metavar="T",
+                   help="most throttle the trim may need [-] (default 1: the thrust of the file condition; "
+                        "inf: no limit)")
+    p.add_argument("--max-throttle-strict", action="store_true",
+                   help="above --max-throttle, fail (exit 2) instead of printing the trim with a warning")
 
 
 def trim_from_args(args):
+    """The trim point of the command line; phugoid's warnings go to stderr as one line each."""
     from phugoid import load_aircraft
     from phugoid.nonlinear.model import nonlinear_model
     from phugoid.nonlinear.trim import trim
+    from phugoid.errors import TrimError
+    from phugoid.nonlinear.trim_solver import THROTTLE_HINT, check_request
     from phugoid.units import FT
 
     ac = load_aircraft(args.aircraft)
     cond = ac.condition(args.condition)
-    model = nonlinear_model(ac, cond, reference=args.reference)
-    f = FT if args.units == "imperial" else 1.0
-    V = None if args.speed is None else args.speed * f
-    h = None if args.altitude is None else args.altitude * f
-    return trim(model, V=V, h=h, gamma=math.radians(args.gamma_deg),
-                turn_rate=math.radians(args.turn_rate_degps))
+    caught = []
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            model = nonlinear_model(ac, cond, reference=args.reference)
+            f = FT if args.units == "imperial" else 1.0
+            V = model.V_ref if args.speed is None else args.speed * f
+            h = model.h_ref if args.altitude is None else args.altitude * f
+            gamma, turn_rate = math.radians(args.gamma_deg), math.radians(args.turn_rate_degps)
+            check_request(model, V=V, h=h, gamma=gamma, turn_rate=turn_rate, max_throttle=args.max_throttle,
+                          names=OPTIONS)
+            try:
+                return trim(model, V=V, h=h, gamma=gamma, turn_rate=turn_rate, max_throttle=args.max_throttle,
+                            on_max_throttle="raise" if args.max_throttle_strict else "warn")
+            except TrimError as exc:
+                if THROTTLE_HINT not in str(exc):
+                    raise
+                raise TrimError(str(exc).replace(THROTTLE_HINT, "; allow more with --max-throttle, or drop "
+                                                 "--max-throttle-strict"), residual=exc.residual,
+                                point=exc.point) from None
+    finally:
+        for w in caught:
+            if w.category.__module__.startswith("phugoid"):
+                print(f"phugoid: warning: {' '.join(str(w.message).split())}", file=sys.stderr)
+            else:
+                warnings.showwarning(w.message, w.category, w.filename, w.lineno)
 
 
 def add_arguments(p):
@@ -57,7 +97,7 @@ def run(args) -> int:
         print(dumps(pt.to_dict()))
         return 0
     d = pt.to_dict()
-    print(f"{pt.model.name}: {pt.kind} trim, " + ("converged" if pt.converged else "not converged")
+    print(f"{pt.model.name}: {pt.description} trim, " + ("converged" if pt.converged else "not converged")
           + f" in {pt.iterations} residual evaluations")
     rows = [("V", f"{pt.V:.6g}", "m/s"), ("h", f"{pt.h:.6g}", "m"), ("gamma", f"{d['gamma_deg']:.6g}", "deg"),
             ("alpha", f"{d['alpha_deg']:.6g}", "deg"), ("theta", f"{d['theta_deg']:.6g}", "deg")]
@@ -66,7 +106,10 @@ def run(args) -> int:
                  ("beta", f"{d['beta_deg']:.6g}", "deg"), ("p", f"{d['p_degps']:.6g}", "deg/s"),
                  ("q", f"{d['q_degps']:.6g}", "deg/s"), ("r", f"{d['r_degps']:.6g}", "deg/s")]
     for n, v in d["controls"].items():
-        rows.append((n, f"{v:.6g}", d["control_units"][n]))
+        unit = d["control_units"][n]
+        if n == "throttle" and pt.over_max_throttle:
+            unit += f"  above --max-throttle {pt.max_throttle:g}"
+        rows.append((n, f"{v:.6g}", unit))
     rows += [("thrust", f"{pt.thrust:.6g}", "N"), ("n_z", f"{pt.n_z:.6g}", "-")]
     w = max(len(r[0]) for r in rows)
     for n, v, u in rows:
