@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 
 import numpy as np
 
@@ -40,6 +41,10 @@ from phugoid.nonlinear.linearize import linearize, linearize_batch
 from phugoid.nonlinear.model import nonlinear_model
 from phugoid.nonlinear.simulate import simulate_nonlinear
 from phugoid.nonlinear.grid import trim_batch
+from phugoid.nonlinear.thrust import ThrustLawWarning
+
+# the built-in 747 cruise-high thrust law is flagged by the loader (docs/validation.md); not news here
+warnings.filterwarnings("ignore", category=ThrustLawWarning)
 from phugoid.nonlinear.trim import trim
 
 

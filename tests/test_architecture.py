@@ -128,3 +128,9 @@ def test_every_public_name_resolves_and_no_module_shadows_a_function():
         value = getattr(phugoid, name)
         assert not isinstance(value, type(sys)), f"phugoid.{name} is a module"
     assert callable(phugoid.trim) and callable(phugoid.linearize) and callable(phugoid.sweep)
+
+
+def test_architecture_page_names_every_package():
+    text = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
+    packages = sorted(p.parent.name for p in SRC.glob("*/__init__.py") if p.parent.name not in ("data",))
+    assert [p for p in packages if f"{p}/" not in text and f"`{p}`" not in text and f"\n{p} " not in text] == []

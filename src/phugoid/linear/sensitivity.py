@@ -190,8 +190,10 @@ class SensitivityTable:
         rows = []
         for k, s in enumerate(self.ranked(by, kinds=kinds, top=top), 1):
             n = s.normalised(by)
-            rows.append([k, s.parameter, s.kind, f"{s.value:.5g}", s.unit or "-", f"{s.derivative(by):.4g}",
-                         f"{n:+.4g}" if math.isfinite(n) else "-",
+            dv = s.derivative(by)
+            rows.append([k, s.parameter, s.kind, f"{s.value:.5g}", s.unit or "-",
+                         "-" if dv is None or not math.isfinite(dv) else f"{dv:.4g}",
+                         f"{n:+.4g}" if n is not None and math.isfinite(n) else "-",
                          f"{s.dlambda.real:+.4g}{s.dlambda.imag:+.4g}j"])
         lam = self.mode.eigenvalue
         head = (f"{self.name}: what drives the {self.mode.name} {by} "

@@ -366,8 +366,17 @@ def transfer_function(model: LinearModel, *, output: str, input: str) -> Transfe
     den = CC.characteristic_polynomial(model.A)
     num, scale = CC.ss_numerator(model.A, model.B[:, j], c, float(d[j]))
     num = _trim(num, scale)
-    with np.errstate(all="ignore"):
-        zeros = np.roots(num / np.max(np.abs(num))) if len(num) > 1 else np.zeros(0, complex)
+    zeros = np.zeros(0, complex)
+    if len(num) > 1:
+        # scaled by a power of two (exact) so that the largest coefficient is about 1, even when the
+        # coefficients are near the ends of the float range
+        _, e = np.frexp(np.max(np.abs(num)))
+        scaled = np.ldexp(num, -int(e))
+        with np.errstate(all="ignore"):
+            try:
+                zeros = np.roots(scaled) if np.all(np.isfinite(scaled)) else np.full(1, np.nan)
+            except np.linalg.LinAlgError:
+                zeros = np.full(1, np.nan)
     if not np.all(np.isfinite(zeros)):
         raise ModelError(f"the {output}/{input} numerator's coefficients span too many orders of magnitude "
                          f"for its zeros to be found ({np.array2string(num, precision=3)})")

@@ -258,7 +258,15 @@ def simulate_nonlinear(aircraft, condition=None, t=None, inputs: dict | None = N
     for key, val in dict(x0 or {}).items():
         if key not in states:
             raise ModelError(f"x0: form '{form}' has no state '{key}' (states: {', '.join(states)})")
-        X0[states.index(key)] += float(val)
+        v = float(val)
+        unit = UNITS.get(key, "")
+        limit = {"m/s": point.V, "rad": math.pi / 2, "rad/s": 2 * math.pi}.get(unit)
+        if not math.isfinite(v) or (limit is not None and abs(v) >= limit):
+            shown = f"{limit:.4g} {unit}" if limit is not None else "a finite number"
+            raise ModelError(f"{model.source or model.name}, condition '{model.condition_name}': x0 {key} = "
+                             f"{v:.4g} {unit}: a starting perturbation must be smaller than {shown} (the trim "
+                             f"airspeed, 90 deg, or one turn per second)")
+        X0[states.index(key)] += v
     Wearth = eom.stability_wind_to_earth(Wd, point.gamma) if has_wind else None
     ha = None if form not in ("body", "hybrid") else (None if point.h == model.h_ref else point.h)
 
