@@ -134,3 +134,26 @@ def test_architecture_page_names_every_package():
     text = (ROOT / "docs" / "architecture.md").read_text(encoding="utf-8")
     packages = sorted(p.parent.name for p in SRC.glob("*/__init__.py") if p.parent.name not in ("data",))
     assert [p for p in packages if f"{p}/" not in text and f"`{p}`" not in text and f"\n{p} " not in text] == []
+
+
+def test_wrappers_name_their_kernels():
+    """A domain module that calls a numeric kernel in core/ names it in its docstring (two hops from a
+    command to the equation: command -> domain function -> kernel)."""
+    missing = []
+    for name, package, path in _modules():
+        if not name.startswith(("phugoid.linear.", "phugoid.nonlinear.", "phugoid.envelope.")):
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        doc = ast.get_docstring(tree) or ""
+        for target, _ in _imports(package, tree):
+            kernel = target[len("phugoid.core."):].split(".")[0] if target.startswith("phugoid.core.") else None
+            if kernel is None and target == "phugoid.core":
+                for node in ast.walk(tree):
+                    if isinstance(node, ast.ImportFrom) and node.module == "phugoid.core":
+                        for alias in node.names:
+                            if f"core.{alias.name}" not in doc:
+                                missing.append(f"{name}: core.{alias.name}")
+                continue
+            if kernel and kernel not in ("atmosphere",) and f"core.{kernel}" not in doc:
+                missing.append(f"{name}: core.{kernel}")
+    assert sorted(set(missing)) == []

@@ -1228,6 +1228,21 @@ def _run_condition(run, ac, cond):
     run.step(f"condition '{c}' evaluate_modes", evaluate_modes, *tables.values(),
              aircraft_class=ac.aircraft_class or "I", category=cond.category or ac.category or "B",
              n_alpha=n_alpha, allow=allow)
+    # controls-free and aeroelastic analyses of the files with a [controls] table
+    if getattr(ac, "controls", None) is not None:
+        for free in (("elevator",), ("rudder",), ("rudder", "aileron")):
+            if all(f in ac.controls.surfaces for f in free):
+                m = run.step(f"condition '{c}' controls_free_model({'+'.join(free)})", phugoid.controls_free_model,
+                             ac, c, free=free, allow=allow)
+                if m is not FAILED:
+                    run.step(f"condition '{c}' find_modes(free {'+'.join(free)})", phugoid.find_modes, m,
+                             allow=allow, gaps=lambda t: mode_gaps(t, "free"))
+        if ac.controls.aeroelastic is not None and ac.controls.aeroelastic.state == "rigid":
+            el = run.step(f"condition '{c}' elastic_aircraft", phugoid.elastic_aircraft, ac, conditions=c,
+                          allow=allow)
+            if el is not FAILED and "longitudinal" in cond.axes_available:
+                run.step(f"condition '{c}' longitudinal_model(elastic)", phugoid.longitudinal_model, el, c,
+                         allow=allow)
 
 
 @lru_cache(maxsize=None)

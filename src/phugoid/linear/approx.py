@@ -1,5 +1,7 @@
 """Approximate (reduced-order) modes compared with the exact analysis.
 
+The formulas are in :mod:`phugoid.core.approx`; this module picks the derivatives and compares.
+
 >>> import phugoid
 >>> from phugoid.linear.approx import approximations
 >>> ac = phugoid.load_aircraft("boeing747")

@@ -1,5 +1,7 @@
 """Controls-free linear models: elevator, rudder and aileron (or aileron tab) free on their hinges.
 
+The hinge equations and participation factors are in :mod:`phugoid.core.controls_free`.
+
 The hinge equation of each free surface is added as a degree of freedom to
 the controls-fixed model of :mod:`phugoid.linear.forms` (XV-5A report, GE
 R64FPD151, appendix 6.4; derivation in ``docs/controls-free.md``)::

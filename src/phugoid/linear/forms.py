@@ -1,5 +1,7 @@
 """Linear models of an aircraft at a flight condition, in the textbook forms.
 
+The equations are in :mod:`phugoid.core.linear` (mass-matrix form) and :mod:`phugoid.core.derivatives` (nondimensional to dimensional).
+
 ``longitudinal_model`` and ``lateral_model`` return :class:`LinearModel`
 objects; every form is an exact linear change of coordinates of the same
 system, so all forms of one condition have the same eigenvalues.

@@ -1,5 +1,8 @@
 """Named modes of a linear model: short period, phugoid, dutch roll, roll, spiral.
 
+The metrics (omega_n, zeta, T1/2, T2, P, C1/2, tau) are in :mod:`phugoid.core.eigen`; the participation
+factors that name the control-surface modes in :mod:`phugoid.core.controls_free`.
+
 :func:`find_modes` computes eigenvalues and eigenvectors and names each root
 or pair.  Identification never assumes the textbook pattern: a longitudinal
 pair that splits into two real roots, or a dutch roll that does, is reported

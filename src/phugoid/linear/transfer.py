@@ -1,5 +1,7 @@
 """Characteristic equation and transfer functions of the linear models.
 
+The polynomials are in :mod:`phugoid.core.cramer` (numerators, Cramer's rule) and :mod:`phugoid.core.routh` (Routh-Hurwitz).
+
 >>> import phugoid
 >>> from phugoid.linear.transfer import condition_transfer_function
 >>> ac = phugoid.load_aircraft("boeing747")
@@ -366,6 +368,10 @@ def transfer_function(model: LinearModel, *, output: str, input: str) -> Transfe
     den = CC.characteristic_polynomial(model.A)
     num, scale = CC.ss_numerator(model.A, model.B[:, j], c, float(d[j]))
     num = _trim(num, scale)
+    # a leading coefficient 1e-14 of the largest is a zero beyond 1e14 rad/s, far above any frequency of
+    # an aircraft's motion (it comes from a derivative of 1e-308, say): the relative degree is one higher
+    while len(num) > 1 and abs(num[0]) <= 1e-14 * np.max(np.abs(num)):
+        num = num[1:]
     zeros = np.zeros(0, complex)
     if len(num) > 1:
         # scaled by a power of two (exact) so that the largest coefficient is about 1, even when the
@@ -378,7 +384,7 @@ def transfer_function(model: LinearModel, *, output: str, input: str) -> Transfe
             except np.linalg.LinAlgError:
                 zeros = np.full(1, np.nan)
     if not np.all(np.isfinite(zeros)):
-        raise ModelError(f"the {output}/{input} numerator's coefficients span too many orders of magnitude "
+        raise ModelError(f"{model.name}: the {output}/{input} numerator's coefficients span too many orders of magnitude "
                          f"for its zeros to be found ({np.array2string(num, precision=3)})")
     poles = np.linalg.eigvals(model.A)
     return TransferFunction(output=output, input=input, numerator=num, denominator=den,
