@@ -49,7 +49,8 @@ class PhugoidError(Exception):
             condition = None
         new = type(self).__new__(type(self))
         PhugoidError.__init__(new, msg, source=source, condition=condition, key=self.key)
-        new.__dict__.update({k: v for k, v in self.__dict__.items() if k not in ("source", "condition", "key")})
+        new.__dict__.update({k: v for k, v in self.__dict__.items()
+                             if k not in ("source", "condition", "key", "message")})
         return new
 
 

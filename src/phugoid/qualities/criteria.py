@@ -135,6 +135,13 @@ class Criterion:
             out.update(estimate=True, basis=self.basis)
         return out
 
+    def value_text(self) -> str:
+        """The value as printed in tables: a time to double of a mode that does not diverge is
+        ``"stable"`` (it is infinite), other values to 4 significant digits."""
+        if self.value is not None and math.isinf(self.value) and self.value > 0 and self.criterion == "t_double":
+            return "stable"
+        return _fmt(self.value)
+
     def level_text(self) -> str:
         """The Level as printed in tables, e.g. ``"3"`` or ``"3 (estimate)"``."""
         return format_level(self.level, estimate=self.estimate)
@@ -262,7 +269,7 @@ class QualityReport:
             rows.append((
                 c.mode if c.criterion != "overall" else "",
                 c.criterion + ("" if c.verified else " *"),
-                _fmt(c.value),
+                c.value_text(),
                 c.level_text(),
                 _fmt(c.margin, signed=True),
                 *cols,

@@ -61,7 +61,7 @@ def qualities_blocks(ctx: ReportContext, cond):
         bands = {lv: (lo, hi) for lv, lo, hi in c.limits}
         r = len(rows)
         rows.append((MODE_TITLES.get(c.mode, c.mode) if c.criterion != "overall" else "",
-                     c.criterion + ("" if c.verified else " *"), fmt(c.value),
+                     c.criterion + ("" if c.verified else " *"), c.value_text(),
                      c.level_text(), fmt(c.margin, "{:+.4g}"),
                      *(format_band(bands.get(lv), unicode=True) for lv in (1, 2, 3)), c.paragraph))
         levels[(r, 3)] = c.level
