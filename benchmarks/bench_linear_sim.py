@@ -1,111 +1,124 @@
-"""Benchmark: exact ZOH linear simulation against scipy.signal.lsim and python-control.
+"""Benchmark: ``phugoid.simulate_linear`` against ``scipy.signal.lsim`` (zero-order hold).
 
-One 4-state longitudinal model (Boeing 747 cruise-high, Gehlot et al. (2019); the
-Stengel bizjet if the aircraft cannot be loaded), 12001 samples (the 747 study's
-0-300 s grid at 0.025 s) driven by the study's manoeuvre 1 (b747-study-1):
+The problem: the Boeing 747 cruise-high longitudinal model (``phugoid.longitudinal_model``,
+4 states), a 1 deg elevator doublet (start 1 s, 1 s each way) sampled at 0.025 s over
+0-300 s: 12,001 samples.  Both sides get the continuous model and the input samples and
+return the state history; both discretise with the exact zero-order hold
+(``expm`` of the augmented matrix) on every call:
 
-* scipy.signal.lsim(..., interp=False) (zero-order hold, the same exact
-  discretisation),
-* python-control forced_response (if installed),
-* phugoid's recursion, numba kernel (compile time reported separately) and
-  the pure-numpy fallback,
-* a batch of 1000 different input sequences (random doublets) in one call.
+* phugoid: ``phugoid.simulate_linear(model, t, {"elevator": de}, outputs=())`` (states
+  only, the work lsim does), with ``backend="auto"`` as a user calls it, and with
+  ``backend="numpy"`` and ``backend="numba"`` named;
+* scipy: ``scipy.signal.lsim((A, B, I, 0), de, t, interp=False)``.
 
-Timings are the best of several repeats (after one warm-up run).  The last
-line is machine-readable:
+The call with phugoid's default derived outputs (gamma, n_z, h: one more integrated state)
+is timed too and printed, not in a ratio.  Results are checked equal (largest difference
+over each state's largest magnitude below 1e-9) before timing.  Imports, the first call
+(numpy warm-up, or the numba compile / on-disk cache load) are printed on their own lines.
+``backend="auto"`` picks numba only for large problems or once the kernel is loaded, so the
+``auto`` figures are measured first, before the numba kernel is touched.
 
-    linear_sim: vs_lsim=<x>x vs_forced_response=<x>x batch1000_s=<s>
+Last line:
 
-Run: python benchmarks/bench_linear_sim.py   (about 10-20 s)
+    linear_sim: vs_lsim=<x>x numpy_vs_lsim=<x>x numba_vs_lsim=<x>x
+
+Run: python benchmarks/bench_linear_sim.py   (about 5-10 s)
 """
 from __future__ import annotations
 
+import sys
 import time
 
-import numpy as np
-import scipy.signal
+t_start = time.perf_counter()
+import numpy as np  # noqa: E402
 
-from phugoid.core import inputs as I
-from phugoid.core import lsim as L
+t_np = time.perf_counter()
+import phugoid  # noqa: E402
+
+t_ph = time.perf_counter()
+import scipy.signal  # noqa: E402
+
+t_sp = time.perf_counter()
+
+from _timing import fmt, interleaved, machine, timed_once  # noqa: E402
+
+REPEATS = 15
+TOL = 1e-9
 
 
-from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
-
-
-def model():
-    try:
-        import phugoid
-
-        m = phugoid.longitudinal_model(phugoid.load_aircraft("boeing747"), "cruise_high")
-        return m.A, m.B[:, [m.input_index("elevator")]], m.name
-    except Exception:  # pragma: no cover - fallback if the aircraft data is unavailable
-        F = np.array([[-0.0185, -9.8067, 0, 0], [0.0019, 0, 0, 1.2709],
-                      [0, 0, -1.2794, -7.9856], [-0.0019, 0, 1, -1.2709]])
-        return F, np.array([[0.0], [0.0], [-9.069], [0.0]]), "bizjet (Stengel)"
+def doublet(t, amplitude, start, width):
+    """+amplitude for ``width`` seconds from ``start``, then -amplitude for ``width``."""
+    return amplitude * (((t >= start) & (t < start + width)).astype(float)
+                        - ((t >= start + width) & (t < start + 2 * width)).astype(float))
 
 
 def main():
-    A, B, name = model()
-    t, de = I.b747_study_maneuver("b747-study-1")
-    u = de[:, None]
-    n, N = A.shape[0], t.size
-    print(f"model: {name}, {n} states, {N} samples (dt = {t[1] - t[0]:g} s)")
-
+    print(f"imports: numpy {fmt(t_np - t_start)}, phugoid {fmt(t_ph - t_np)}, "
+          f"scipy.signal {fmt(t_sp - t_ph)} (outside every timed region)")
+    print(machine())
+    model = phugoid.longitudinal_model(phugoid.load_aircraft("boeing747"), "cruise_high")
+    t = np.arange(12001) * 0.025
+    de = doublet(t, np.radians(1.0), 1.0, 1.0)
+    n = model.n_states
+    A = np.asarray(model.A, dtype=float)
+    B = np.asarray(model.B, dtype=float)[:, [model.input_index("elevator")]]
     sys_ss = (A, B, np.eye(n), np.zeros((n, 1)))
-    t_lsim = best_of(lambda: scipy.signal.lsim(sys_ss, u, t, interp=False), repeats=7)
-    _, _, x_ref = scipy.signal.lsim(sys_ss, u, t, interp=False)
-    print(f"scipy.signal.lsim (ZOH):        {t_lsim * 1e3:9.3f} ms")
+    print(f"model: {model.name}, {n} states, {t.size} samples (dt = {t[1] - t[0]:g} s), elevator doublet")
 
-    t_fr = float("nan")
+    def ours(backend):
+        return lambda: phugoid.simulate_linear(model, t, {"elevator": de}, outputs=(), backend=backend)
+
+    def ours_default():
+        return phugoid.simulate_linear(model, t, {"elevator": de})
+
+    def theirs():
+        return scipy.signal.lsim(sys_ss, de, t, interp=False)
+
+    numba_loaded_before = "numba" in sys.modules
+    t_first, th = timed_once(ours("auto"))
+    auto_backend = "numba" if ("numba" in sys.modules and not numba_loaded_before) else "numpy"
+    print(f"first call of simulate_linear(backend='auto') in this process: {fmt(t_first)} "
+          f"(ran {auto_backend}: numba {'loaded' if auto_backend == 'numba' else 'not loaded'} by the call)")
+    _, _, x_ref = theirs()
+    x_ref = np.asarray(x_ref).reshape(t.size, n)
+    scale = np.max(np.abs(x_ref), axis=0)
+
+    def check(label, th_):
+        err = float(np.max(np.abs(np.asarray(th_.states) - x_ref) / scale))
+        print(f"check {label}: largest difference over each state's largest magnitude {err:.1e} "
+              f"(tolerance {TOL:g})")
+        if not err < TOL:
+            raise SystemExit(f"{label}: result differs from scipy.signal.lsim by {err:.2e} > {TOL:g}")
+
+    check("simulate_linear auto vs lsim", th)
+    check("simulate_linear numpy vs lsim", ours("numpy")())
+    th_def = ours_default()
+    if not np.allclose(th_def.states, x_ref, rtol=0, atol=TOL * scale.max()):
+        raise SystemExit("simulate_linear with default outputs: states differ from lsim")
+
+    med = interleaved({"auto": ours("auto"), "numpy": ours("numpy"), "default": ours_default,
+                       "lsim": theirs}, REPEATS)
+    print(f"simulate_linear(outputs=(), backend='auto' -> {auto_backend}): {fmt(med['auto'])}")
+    print(f"simulate_linear(outputs=(), backend='numpy'):          {fmt(med['numpy'])}")
+    print(f"simulate_linear default outputs (gamma, n_z, h), auto:  {fmt(med['default'])} (not in a ratio)")
+    print(f"scipy.signal.lsim(interp=False):                        {fmt(med['lsim'])}"
+          f"   [medians of {REPEATS} interleaved]")
+
     try:
-        import control
-
-        sysc = control.ss(A, B, np.eye(n), np.zeros((n, 1)))
-        t_fr = best_of(lambda: control.forced_response(sysc, T=t, U=de), repeats=5)
-        print(f"control.forced_response:        {t_fr * 1e3:9.3f} ms")
-    except ImportError:
-        print("control.forced_response:        (python-control not installed)")
-
-    def err(x):
-        return float(np.max(np.abs(x - x_ref) / np.max(np.abs(x_ref), axis=0)))
-
-    backend = "numba" if L.numba_available() else "numpy"
-    if backend == "numba":
-        t0 = time.perf_counter()
-        L._numba_kernel()(np.eye(1), np.zeros((1, 1)), np.zeros((1, 2, 1)), np.zeros((1, 1)),
-                          np.empty((1, 2, 1)))
-        print(f"numba kernel compile/cache load: {(time.perf_counter() - t0) * 1e3:8.1f} ms (once per process)")
-    t_fast = best_of(lambda: L.lsim_zoh(A, B, u, t, backend=backend), repeats=200, min_time=2.0)
-    x_fast = L.lsim_zoh(A, B, u, t, backend=backend)
-    print(f"phugoid lsim_zoh ({backend}):     {t_fast * 1e3:9.3f} ms   max rel. error vs lsim {err(x_fast):.1e}")
-    t_np = best_of(lambda: L.lsim_zoh(A, B, u, t, backend="numpy"), repeats=50, min_time=2.0)
-    x_np = L.lsim_zoh(A, B, u, t, backend="numpy")
-    print(f"phugoid lsim_zoh (numpy):     {t_np * 1e3:9.3f} ms   max rel. error vs lsim {err(x_np):.1e}"
-          f"   ({t_lsim / t_np:.0f}x lsim)")
-
-    # batch: 1000 doublets of different amplitude, start and width
-    rng = np.random.default_rng(0)
-    nb = 1000
-    U = np.empty((nb, N, 1))
-    for k in range(nb):
-        U[k, :, 0] = I.doublet(t, amplitude=np.radians(rng.uniform(-3, 3)), start=rng.uniform(1, 20),
-                               width=rng.uniform(0.2, 3.0))
-
-    def batch(be):
-        Ad, Bd = L.zoh_discretize(A, B, t[1] - t[0])
-        return L.zoh_simulate(Ad, Bd, U, backend=be)
-
-    t_batch = best_of(lambda: batch(backend), repeats=3)
-    Xb = batch(backend)
-    k = 17
-    xk = L.lsim_zoh(A, B, U[k], t, backend="numpy")
-    print(f"batch of {nb} x {N} samples ({backend}): {t_batch:7.3f} s   "
-          f"(member {k} vs single run: {np.max(np.abs(Xb[k] - xk)) / np.max(np.abs(xk)):.1e})")
-    if backend == "numba":
-        t_batch_np = best_of(lambda: batch("numpy"), repeats=1)
-        print(f"batch of {nb} (numpy fallback):     {t_batch_np:7.3f} s")
-    print(f"linear_sim: vs_lsim={t_lsim / t_fast:.0f}x vs_forced_response={t_fr / t_fast:.0f}x "
-          f"batch1000_s={t_batch:.3f}")
+        t_jit, th_nb = timed_once(ours("numba"))
+    except phugoid.PhugoidError as exc:  # numba not installed
+        print(f"numba backend: unavailable ({exc})")
+        ratio_nb = float("nan")
+    else:
+        print(f"numba kernel, first call of simulate_linear(backend='numba'): {fmt(t_jit)} "
+              f"(compile or on-disk cache load, once per process; outside the timed regions)")
+        check("simulate_linear numba vs lsim", th_nb)
+        med2 = interleaved({"numba": ours("numba"), "lsim": theirs}, REPEATS)
+        ratio_nb = med2["lsim"] / med2["numba"]
+        print(f"simulate_linear(outputs=(), backend='numba'): {fmt(med2['numba'])}; "
+              f"scipy.signal.lsim: {fmt(med2['lsim'])}   [medians of {REPEATS} interleaved]")
+    print(f"linear_sim: vs_lsim={med['lsim'] / med['auto']:.1f}x numpy_vs_lsim={med['lsim'] / med['numpy']:.1f}x "
+          f"numba_vs_lsim={ratio_nb:.1f}x")
 
 
 if __name__ == "__main__":

@@ -1,84 +1,96 @@
-"""Benchmark: modes over a 100 x 100 Mach-altitude grid against a python-control loop.
+"""Benchmark: modes over a 100 x 100 Mach-altitude grid, both axes, against a python-control loop.
 
-Our side: :func:`phugoid.envelope.sweep.sweep` of the XV-5A (derivatives interpolated
-in Mach and altitude, longitudinal axis, C_L1 = W/(qbar S) at every point):
-building the 10,000 state matrices, their eigenvalues and the mode names.
-python-control side: for each condition ``control.ss(A, B, C, D)`` and
-``control.damp(sys, doprint=False)`` on the same matrices (given to it for
-free: its time does not include building them), timed on a subset of
-conditions and scaled per condition.
+phugoid: ``phugoid.sweep(aircraft, mach=..., altitude=..., axes=("longitudinal", "lateral"))``
+of the XV-5A (derivatives interpolated in Mach and altitude; C_L1 = W/(qbar S) at every
+point): the 2 x 10,000 state matrices, their eigenvalues and the mode names, in one call.
+python-control: per condition and axis, ``control.ss(A, B, C, D)`` + ``control.damp(sys,
+doprint=False)`` on phugoid's state matrices, given to it for free (not timed).  Its cost is the
+same for every condition, so it is timed on 1,000 conditions (drawn at random) and scaled to the
+grid.
 
-The last line printed is::
+The first ``sweep`` call of the process includes the numba compile (or its on-disk cache load)
+when numba is installed: it is printed on its own line, with its ratio to one warm grid, and is
+outside the timed regions, as are the imports.  Eigenvalues are checked equal (largest
+difference over the largest magnitude, per system, below 1e-9) before timing.  Both sides:
+medians of the same number of interleaved repetitions.
 
-    sweep: vs_python_control=<ratio>x grid_100x100_s=<seconds>
+Last line:
 
-Target (issue 7): ratio >= 50.  The compiled kernel (numba) is warmed up
-before timing; its one-off compile or cache-load time is printed above.
+    sweep: vs_python_control=<x>x first_call_over_warm=<x>x
+
+Run: python benchmarks/bench_sweep.py   (about 10-15 s)
 """
 from __future__ import annotations
 
 import time
 
-import numpy as np
+t0_import = time.perf_counter()
+import numpy as np  # noqa: E402
+
+import phugoid  # noqa: E402
+
+t1_import = time.perf_counter()
+phugoid.sweep  # noqa: B018  (resolve the lazy import here)
+t2_import = time.perf_counter()
+try:
+    import control  # noqa: E402
+except ImportError:  # pragma: no cover
+    control = None
+t3_import = time.perf_counter()
+
+from _timing import fmt, interleaved, machine, timed_once  # noqa: E402
+
+TOL = 1e-9
+SUBSET = 1000
+REPEATS = 5
+AXES = ("longitudinal", "lateral")
 
 
-def best_of(fn, repeat):
-    best = float("inf")
-    out = None
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
-
-
-def main() -> None:
-    import phugoid
-    from phugoid.core.modal import numba_available
-    from phugoid.envelope.sweep import sweep
-
+def main():
+    print(f"imports: numpy + phugoid {fmt(t1_import - t0_import)}, phugoid.sweep (lazy) "
+          f"{fmt(t2_import - t1_import)}, control {fmt(t3_import - t2_import)} (outside every timed region)")
+    print(machine())
     ac = phugoid.load_aircraft("xv5a")
     mach = np.linspace(0.3, 0.9, 100)
     altitude = np.linspace(0.0, 12000.0, 100)          # [m]
 
-    def run():
-        return sweep(ac, mach=mach, altitude=altitude, axes=("longitudinal",), backend="auto")
+    def ours():
+        return phugoid.sweep(ac, mach=mach, altitude=altitude, axes=AXES)
 
-    t0 = time.perf_counter()
-    run()
-    warm = time.perf_counter() - t0
-    t_grid, res = best_of(run, 7)
+    t_first, res = timed_once(ours)
     n = res.size
-    backend = "numba" if numba_available() else "numpy"
-    print(f"grid: {n} conditions, eigenvalue backend {backend}, first call {warm:.2f} s "
-          f"(compile or cache load included), best of 7: {t_grid * 1e3:.2f} ms = {t_grid / n * 1e6:.3f} us/condition")
-
-    try:
-        import control
-    except ImportError:  # pragma: no cover - the benchmark needs python-control
+    print(f"first call of sweep in this process ({n} conditions, both axes; numba compile or on-disk cache "
+          f"load included when numba is installed): {fmt(t_first)}")
+    if control is None:
         print("python-control is not installed: pip install 'phugoid[control]'")
-        print(f"sweep: vs_python_control=nan x grid_100x100_s={t_grid:.4f}")
+        print("sweep: vs_python_control=nanx first_call_over_warm=nanx")
         return
-    A = res.A["longitudinal"].reshape(-1, 4, 4)
-    sub = np.random.default_rng(0).choice(n, size=500, replace=False)
+    sub = np.random.default_rng(0).choice(n, size=SUBSET, replace=False)
+    As = {ax: np.asarray(res.A[ax], dtype=float).reshape(-1, 4, 4)[sub] for ax in AXES}
+    roots = {ax: np.asarray(res.roots[ax]).reshape(-1, 4)[sub] for ax in AXES}
     B, C, D = np.zeros((4, 1)), np.eye(4), np.zeros((4, 1))
+    worst = 0.0
+    for ax in AXES:
+        for k in range(0, SUBSET, 10):
+            _, _, p = control.damp(control.ss(As[ax][k], B, C, D), doprint=False)
+            a, b = np.sort_complex(roots[ax][k]), np.sort_complex(p)
+            worst = max(worst, float(np.max(np.abs(a - b)) / np.max(np.abs(b))))
+    print(f"check: sweep eigenvalues vs python-control on {SUBSET // 10} conditions x 2 axes: {worst:.1e} "
+          f"(tolerance {TOL:g})")
+    if not worst < TOL:
+        raise SystemExit("eigenvalues differ")
 
-    def loop():
-        for k in sub:
-            sys_ = control.ss(A[k], B, C, D)
-            control.damp(sys_, doprint=False)
+    def theirs():
+        for ax in AXES:
+            for A in As[ax]:
+                control.damp(control.ss(A, B, C, D), doprint=False)
 
-    loop()
-    t_loop, _ = best_of(loop, 3)
-    per = t_loop / sub.size
-    # same eigenvalues (sanity check of what is being compared)
-    wn_c, z_c, p_c = control.damp(control.ss(A[sub[0]], B, C, D), doprint=False)
-    lam = res.roots["longitudinal"].reshape(-1, 4)[sub[0]]
-    assert np.allclose(np.sort(np.abs(lam)), np.sort(np.abs(p_c)), rtol=1e-8), "eigenvalues disagree"
-    ratio = per * n / t_grid
-    print(f"python-control ss + damp: {per * 1e6:.1f} us/condition (best of 3 over {sub.size} conditions), "
-          f"{per * n:.3f} s for the grid")
-    print(f"sweep: vs_python_control={ratio:.1f}x grid_100x100_s={t_grid:.4f}")
+    m = interleaved({"phugoid": ours, "control": theirs}, REPEATS)
+    t_pc = m["control"] * n / SUBSET
+    print(f"phugoid.sweep, {n} conditions x 2 axes: {fmt(m['phugoid'])} ({fmt(m['phugoid'] / n)} per condition)")
+    print(f"control ss + damp, 2 axes: {fmt(m['control'] / SUBSET)} per condition (timed on {SUBSET} conditions), "
+          f"{fmt(t_pc)} for the grid   [medians of {REPEATS} interleaved]")
+    print(f"sweep: vs_python_control={t_pc / m['phugoid']:.1f}x first_call_over_warm={t_first / m['phugoid']:.1f}x")
 
 
 if __name__ == "__main__":

@@ -1,31 +1,32 @@
-"""Benchmark: trim + linearise + modes over 200 flight conditions, against python-control.
+"""Benchmark: trim + linearise a nonlinear model, phugoid against python-control.
 
-The same nonlinear model (Boeing 747 built from its cruise-high derivatives,
-Gehlot et al. (2019), hybrid states V, gamma, q, alpha with the atmosphere at each
-altitude) is trimmed in level flight, linearised and its poles computed at
-200 conditions (20 speeds x 10 altitudes):
+The model: the Boeing 747 built from its cruise-high derivatives
+(``phugoid.nonlinear_model(phugoid.load_aircraft("boeing747"), "cruise_high")``, Gehlot et al.
+(2019)), hybrid states (V, gamma, q, alpha), inputs (elevator, stabilizer, throttle), the
+atmosphere at each altitude.  Level-flight trim: V, gamma = 0, q = 0 and the stabilizer fixed;
+alpha, elevator and throttle solved from V_dot = gamma_dot = q_dot = 0; then the Jacobians
+F, G at the trim point.
 
-* python-control: ``find_operating_point`` (scipy root) + ``linearize``
-  (finite differences) + ``poles`` on an ``nlsys`` wrapping our
-  ``NonlinearModel.f_hybrid``, one condition at a time;
-* phugoid sequential: :func:`phugoid.nonlinear.trim.trim` (scipy least_squares on the
-  trim-error cost) + :func:`phugoid.nonlinear.linearize.linearize` (central
-  differences) + eigenvalues, one condition at a time;
-* phugoid batch: :func:`phugoid.nonlinear.grid.trim_batch` (vectorised Newton) +
-  :func:`phugoid.nonlinear.linearize.linearize_batch` + batched eigenvalues, all 200
-  at once (the figure the last line reports).
+* phugoid, one condition: ``phugoid.trim(model, V=..., h=...)`` + ``phugoid.linearize(point)``;
+* phugoid, 200 conditions (20 speeds x 10 altitudes) at once: ``phugoid.trim_batch`` +
+  ``phugoid.linearize_batch``;
+* python-control, in its best fair form: ``control.nlsys`` on a hand-written scalar model
+  function (below; the same equations and numbers as phugoid's model, checked equal to 1e-12
+  before timing, not phugoid's general vectorised function), ``control.find_operating_point``
+  (scipy root) + ``nlsys.linearize``, from the starting guess of ``phugoid.trim_batch`` (``max_iter=0``), for one
+  condition, and in a loop over the 200.
 
-The poles of the three are compared (largest relative difference).  Then the
-nonlinear simulation's real-time factor (simulated time over wall time):
-ours with RK45 (747, 6 states) and fixed-step RK4 at 120 Hz (XV-5A, 12
-states), and JSBSim's c172x at its default 120 Hz, if ``jsbsim`` is
-installed (``pip install jsbsim``).
+Not timed: building the models (``nonlinear_model``, ``nlsys``) and the eigenvalues.  The
+poles of the three are checked equal before timing: at each point the largest pole difference
+over the largest pole magnitude below 1e-6 (both sides use finite-difference Jacobians, of
+different steps).  ``import control`` (which
+pulls in matplotlib) is timed on its own line, outside every timed region.
 
-Last line (machine-readable):
+Last line:
 
-    trim_linearize: vs_python_control=<x>x per_condition_us=<us>
+    trim_linearize: single=<x>x batch200=<x>x
 
-Run: python benchmarks/bench_trim_linearize.py   (about 15-30 s)
+Run: python benchmarks/bench_trim_linearize.py   (about 10-20 s)
 """
 from __future__ import annotations
 
@@ -33,183 +34,168 @@ import math
 import time
 import warnings
 
-import numpy as np
+t0_import = time.perf_counter()
+import numpy as np  # noqa: E402
 
-import phugoid
-from phugoid.core import inputs as I
-from phugoid.nonlinear.linearize import linearize, linearize_batch
-from phugoid.nonlinear.model import nonlinear_model
-from phugoid.nonlinear.simulate import simulate_nonlinear
-from phugoid.nonlinear.grid import trim_batch
-from phugoid.nonlinear.thrust import ThrustLawWarning
+import phugoid  # noqa: E402
 
-# the built-in 747 cruise-high thrust law is flagged by the loader (docs/validation.md); not news here
-warnings.filterwarnings("ignore", category=ThrustLawWarning)
-from phugoid.nonlinear.trim import trim
+t1_import = time.perf_counter()
+phugoid.trim, phugoid.linearize  # noqa: B018  (resolve the lazy imports here, not in a timed region)
+t2_import = time.perf_counter()
+try:
+    import control  # noqa: E402
+except ImportError:  # pragma: no cover
+    control = None
+t3_import = time.perf_counter()
 
+from _timing import fmt, interleaved, machine  # noqa: E402
 
-from _timing import best_of  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
-
-
-def grid(model):
-    V = np.linspace(0.85, 1.10, 20) * model.V_ref
-    h = model.h_ref + np.linspace(-3000.0, 1500.0, 10)
-    HH, VV = np.meshgrid(h, V, indexing="ij")
-    return VV.ravel(), HH.ravel()
+REPEATS_SINGLE = 21
+REPEATS_BATCH = 5
+POLE_TOL = 1e-6
 
 
-def ours_batch(model, V, h):
-    res = trim_batch(model, V, h)
-    F, _ = linearize_batch(model, res["x"], res["u"], form="hybrid", h=h)
-    return np.linalg.eigvals(F), res["converged"]
+def hand_model(model):
+    """A scalar model function with the numbers of ``model`` (the Boeing 747 case: linear
+    aerodynamics in alpha, Mach and q_hat; thrust ~ throttle V^k; tabulated atmosphere)."""
+    ae, th = model.aero, model.thrust
+    if ae.tables or ae.callables or th.function is not None or th.moment_arm != 0.0:
+        raise SystemExit("hand-written model: this aircraft uses tables, callables or a thrust moment")
+    dv, ref = ae.derivs, ae.ref
+    CL0, CLa, CLu, CLq = ref["CL"], dv["CL"]["alpha"], dv["CL"]["u"], dv["CL"]["q"]
+    CD0, CDa, CDu, CDq = ref["CD"], dv["CD"]["alpha"], dv["CD"]["u"], dv["CD"]["q"]
+    Cm0, Cma, Cmu, Cmq = ref["Cm"], dv["Cm"]["alpha"], dv["Cm"]["u"], dv["Cm"]["q"]
+    Cmu += ae.dCm_thrust_u
+    Cma += ae.dCm_thrust_alpha
+    CLe, CLs = dv["CL"]["elevator"], dv["CL"]["stabilizer"]
+    CDe, CDs = dv["CD"]["elevator"], dv["CD"]["stabilizer"]
+    Cme, Cms = dv["Cm"]["elevator"], dv["Cm"]["stabilizer"]
+    CLad, CDad, Cmad = ae.alphadot_derivatives
+    a0, M0, S, c = ae.alpha_ref, ae.mach_ref, ae.S, ae.c
+    Tt, Vr, kV, kr, rr, inc = (th.T_per_throttle, th.V_ref, th.velocity_exponent, th.density_exponent,
+                               th.rho_ref, th.incidence)
+    mass, Iy, g = model.mass, model.Iy, model.g
+    h0 = float(model.atm_h[0])
+    dh = float(model.atm_h[1] - model.atm_h[0])
+    rho_t = (np.asarray(model.atm_rho) * model.rho_ref).tolist()
+    a_t = (np.asarray(model.atm_a) * model.a_ref).tolist()
+    last = len(rho_t) - 2
 
+    def f(t, x, u, params):
+        V, gam, q, alpha = x[0], x[1], x[2], x[3]
+        de, ds, dt = u[0], u[1], u[2]
+        k = (params["h"] - h0) / dh
+        i = min(int(k), last)
+        w = k - i
+        rho = rho_t[i] + w * (rho_t[i + 1] - rho_t[i])
+        a = a_t[i] + w * (a_t[i + 1] - a_t[i])
+        da = alpha - a0
+        dM = V / a / M0 - 1.0
+        qh = q * c / (2.0 * V)
+        CL = CL0 + CLa * da + CLu * dM + CLq * qh + CLe * de + CLs * ds
+        CD = CD0 + CDa * da + CDu * dM + CDq * qh + CDe * de + CDs * ds
+        Cm = Cm0 + Cma * da + Cmu * dM + Cmq * qh + Cme * de + Cms * ds
+        qS = 0.5 * rho * V * V * S
+        T = dt * Tt * (V / Vr) ** kV * (rho / rr) ** kr
+        kad = qS * c / (2.0 * V)
+        Lad, Dad, Mad = kad * CLad, kad * CDad, kad * c * Cmad
+        ai = alpha + inc
+        Vd = (T * math.cos(ai) - qS * CD) / mass - g * math.sin(gam)
+        gd = ((T * math.sin(ai) + qS * CL) / mass - g * math.cos(gam)) / V
+        qd = qS * c * Cm / Iy
+        ad = (q - gd) / (1.0 + Lad / (mass * V))
+        return np.array([Vd - Dad * ad / mass, q - ad, qd + Mad * ad / Iy, ad])
 
-def ours_sequential(model, V, h):
-    out = []
-    for v, hh in zip(V, h):
-        pt = trim(model, V=v, h=hh)
-        out.append(np.linalg.eigvals(linearize(pt, form="hybrid").F))
-    return np.array(out)
-
-
-def python_control(model, V, h, x_guess, u_guess):
-    import control
-
-    inputs = model.inputs_for("hybrid")
-
-    def upd(t, x, u, params):
-        return model.f_hybrid(np.asarray(x, dtype=float), np.asarray(u, dtype=float), h=params["h"])
-
-    import warnings
-
-    # find_operating_point counts the fixed states and input among its constraints and warns that 7
-    # constraints do not match 3 degrees of freedom; the 3 equations V_dot = gamma_dot = q_dot = 0 in the
-    # 3 free variables (alpha, elevator, throttle) are square, and the poles agree with ours (printed).
-    warnings.filterwarnings("ignore", message="number of constraints", category=UserWarning)
-    sys = control.nlsys(upd, None, inputs=list(inputs), states=["V", "gamma", "q", "alpha"], name="b747",
-                        params={"h": model.h_ref})
-    poles = []
-    for k, (v, hh) in enumerate(zip(V, h)):
-        x0 = [v, 0.0, 0.0, x_guess[k]]
-        u0 = list(u_guess[k])
-        # fix V, gamma, q and the stabilizer; solve alpha, elevator, throttle from V_dot = gamma_dot = q_dot = 0
-        op = control.find_operating_point(sys, x0, u0, ix=[0, 1, 2], iu=[inputs.index("stabilizer")],
-                                          idx=[0, 1, 2], params={"h": hh})
-        lin = sys.linearize(op.states, op.inputs, params={"h": hh})
-        poles.append(lin.poles())
-    return np.array(poles)
-
-
-def rel_diff(a, b):
-    a = np.sort_complex(np.asarray(a))
-    b = np.sort_complex(np.asarray(b))
-    return float(np.max(np.abs(a - b) / np.abs(b)))
-
-
-def jsbsim_rtf(t_sim=60.0):
-    """JSBSim c172x real-time factor, run in a temporary directory (it creates its CSV log file)."""
-    try:
-        import jsbsim  # noqa: F401
-    except ImportError:
-        return None
-    import os
-    import tempfile
-
-    here = os.getcwd()
-    with tempfile.TemporaryDirectory() as tmp:
-        os.chdir(tmp)
-        try:
-            return _jsbsim_rtf(t_sim)
-        finally:
-            os.chdir(here)
-
-
-def _jsbsim_rtf(t_sim):
-    import jsbsim
-    import os
-    import sys
-
-    sys.stdout.flush()
-    saved = os.dup(1)
-    try:                                    # JSBSim prints a banner on stdout from C++: silence it
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-            fdm = jsbsim.FGFDMExec(None)
-            fdm.set_debug_level(0)
-            fdm.disable_output()            # c172x asks for a CSV log (JSBout172B.csv): not wanted here
-            ok = fdm.load_model("c172x")
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-    if not ok:
-        return None
-    fdm["ic/h-sl-ft"] = 5000.0
-    fdm["ic/vc-kts"] = 100.0
-    fdm["ic/gamma-deg"] = 0.0
-    fdm.run_ic()
-    dt = fdm.get_delta_t()
-    n = int(round(t_sim / dt))
-    t0 = time.perf_counter()
-    for _ in range(n):
-        fdm.run()
-    wall = time.perf_counter() - t0
-    return n * dt / wall, dt
+    return f
 
 
 def main():
-    ac = phugoid.load_aircraft("boeing747")
-    model = nonlinear_model(ac, "cruise_high")
-    V, h = grid(model)
+    print(f"imports: numpy + phugoid {fmt(t1_import - t0_import)}, phugoid.trim/linearize (lazy) "
+          f"{fmt(t2_import - t1_import)}, control {fmt(t3_import - t2_import)} (outside every timed region)")
+    print(machine())
+    if control is None:
+        print("python-control is not installed: pip install 'phugoid[control]'")
+        print("trim_linearize: single=nanx batch200=nanx")
+        return
+    # the built-in 747 cruise-high thrust law is flagged by the loader (docs/validation.md); not news here
+    warnings.filterwarnings("ignore", message=".*thrust.*", category=UserWarning)
+    warnings.filterwarnings("ignore", message="number of constraints", category=UserWarning)
+    model = phugoid.nonlinear_model(phugoid.load_aircraft("boeing747"), "cruise_high")
+    names = tuple(model.inputs_for("hybrid"))
+    if names != ("elevator", "stabilizer", "throttle"):
+        raise SystemExit(f"unexpected hybrid inputs {names}")
+    V = np.linspace(0.85, 1.10, 20) * model.V_ref
+    h = model.h_ref + np.linspace(-3000.0, 1500.0, 10)
+    HH, VV = np.meshgrid(h, V, indexing="ij")
+    V, h = VV.ravel(), HH.ravel()
     N = V.size
     print(f"model: {model.name}, hybrid states, {N} level-flight conditions "
           f"(V {V.min():.0f}-{V.max():.0f} m/s, h {h.min():.0f}-{h.max():.0f} m)")
 
-    poles_b, conv = ours_batch(model, V, h)
-    t_batch = best_of(lambda: ours_batch(model, V, h), 20, min_time=3.0)
-    print(f"phugoid batch (trim_batch + linearize_batch + eigvals): {t_batch * 1e3:.2f} ms total, "
-          f"{t_batch / N * 1e6:.1f} us per condition, {int(conv.sum())}/{N} converged")
+    f = hand_model(model)
+    rng = np.random.default_rng(1)
+    worst = 0.0
+    for _ in range(20):
+        x = np.array([rng.uniform(200, 300), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1),
+                      rng.uniform(-0.05, 0.15)])
+        u = np.array([rng.uniform(-0.1, 0.1), rng.uniform(-0.05, 0.05), rng.uniform(0.2, 1.5)])
+        hh = float(rng.uniform(8000, 14000))
+        ref = np.asarray(model.f_hybrid(x, u, h=hh))
+        worst = max(worst, float(np.max(np.abs(f(0.0, x, u, {"h": hh}) - ref) / (np.abs(ref) + 1e-12))))
+    print(f"check hand-written model function vs phugoid's f_hybrid at 20 random points: "
+          f"largest relative difference {worst:.1e} (tolerance 1e-12)")
+    if not worst < 1e-12:
+        raise SystemExit("the hand-written model differs from phugoid's")
+    sys_c = control.nlsys(f, None, inputs=list(names), states=["V", "gamma", "q", "alpha"], name="b747",
+                          params={"h": model.h_ref})
 
-    t0 = time.perf_counter()
-    poles_s = ours_sequential(model, V, h)
-    t_seq = time.perf_counter() - t0
-    print(f"phugoid sequential (trim + linearize + eigvals): {t_seq:.3f} s total, "
-          f"{t_seq / N * 1e6:.0f} us per condition")
+    # phugoid's own initial guess for every point, given to python-control as well
+    guess = phugoid.trim_batch(model, V, h, max_iter=0)
 
-    res = trim_batch(model, V, h)
-    try:
-        t0 = time.perf_counter()
-        poles_c = python_control(model, V, h, res["alpha"] + 0.01, res["u"] * [1.0, 1.0, 1.0] + [0.005, 0.0, 0.05])
-        t_pc = time.perf_counter() - t0
-        print(f"python-control (find_operating_point + linearize + poles): {t_pc:.3f} s total, "
-              f"{t_pc / N * 1e6:.0f} us per condition")
-        print(f"largest relative pole difference: batch vs python-control {rel_diff(poles_b, poles_c):.2e}, "
-              f"sequential vs python-control {rel_diff(poles_s, poles_c):.2e}")
-        speed = t_pc / t_batch
-        print(f"speed-up per condition: batch {speed:.0f}x, sequential {t_pc / t_seq:.1f}x")
-    except ImportError:
-        speed = float("nan")
-        print("python-control not installed: no comparison")
+    def pc_one(k):
+        x0 = [V[k], 0.0, 0.0, float(guess["alpha"][k])]
+        u0 = [float(v) for v in guess["u"][k]]
+        op = control.find_operating_point(sys_c, x0, u0, ix=[0, 1, 2], iu=[1], idx=[0, 1, 2],
+                                          params={"h": float(h[k])})
+        return sys_c.linearize(op.states, op.inputs, params={"h": float(h[k])})
 
-    # nonlinear simulation real-time factor
-    t = np.arange(0.0, 300.0 + 1e-9, 0.025)
-    de = I.doublet(t, amplitude=math.radians(1.0), start=1.0, width=1.0)
-    pt = trim(model)
-    rk45 = []
-    for _ in range(3):
-        rk45.append(simulate_nonlinear(None, pt, t, {"elevator": de}, method="RK45").meta["real_time_factor"])
-    xv = nonlinear_model(phugoid.load_aircraft("xv5a"), "m06_sl")
-    ptx = trim(xv)
-    t120 = np.arange(0.0, 60.0 + 1e-9, 1.0 / 120.0)
-    da = I.doublet(t120, amplitude=math.radians(2.0), start=1.0, width=1.0)
-    rk4 = simulate_nonlinear(None, ptx, t120, {"aileron": da}, method="RK4", form="full").meta["real_time_factor"]
-    print(f"nonlinear simulation real-time factor: phugoid RK45 747 6-state 300 s {max(rk45):.0f}x; "
-          f"phugoid RK4 120 Hz XV-5A 12-state 60 s {rk4:.0f}x")
-    js = jsbsim_rtf()
-    if js is None:
-        print("JSBSim: not installed (pip install jsbsim) or c172x not found")
-    else:
-        print(f"JSBSim c172x at {1 / js[1]:.0f} Hz, 60 s: {js[0]:.0f}x real time")
-    print(f"trim_linearize: vs_python_control={speed:.1f}x per_condition_us={t_batch / N * 1e6:.2f}")
+    def ph_one(k):
+        return phugoid.linearize(phugoid.trim(model, V=float(V[k]), h=float(h[k])), form="hybrid")
+
+    def ph_batch():
+        res = phugoid.trim_batch(model, V, h)
+        return phugoid.linearize_batch(model, res["x"], res["u"], form="hybrid", h=h), res
+
+    def pc_batch():
+        return [pc_one(k) for k in range(N)]
+
+    (F_b, _), res = ph_batch()
+    poles_b = np.linalg.eigvals(F_b)
+    poles_c = np.array([lin.poles() for lin in pc_batch()])
+    k0 = int(np.argmin(np.abs(V - model.V_ref) + np.abs(h - model.h_ref)))
+    poles_s = np.linalg.eigvals(np.asarray(ph_one(k0).F))
+
+    def rel(a, b):
+        a, b = np.sort_complex(np.ravel(a)), np.sort_complex(np.ravel(b))
+        return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
+
+    e_b = max(rel(poles_b[k], poles_c[k]) for k in range(N))
+    e_s = rel(poles_s, poles_c[k0])
+    print(f"check poles (largest difference / largest magnitude, per point): batch vs python-control over {N} points {e_b:.1e}, "
+          f"single (V {V[k0]:.1f} m/s, h {h[k0]:.0f} m) vs python-control {e_s:.1e} (tolerance {POLE_TOL:g}); "
+          f"{int(res['converged'].sum())}/{N} batch points converged")
+    if not (e_b < POLE_TOL and e_s < POLE_TOL and res["converged"].all()):
+        raise SystemExit("poles differ, or a batch point did not converge")
+
+    m1 = interleaved({"phugoid": lambda: ph_one(k0), "control": lambda: pc_one(k0)}, REPEATS_SINGLE)
+    print(f"one condition: phugoid.trim + phugoid.linearize {fmt(m1['phugoid'])}; "
+          f"control.find_operating_point + linearize {fmt(m1['control'])}   [medians of {REPEATS_SINGLE} interleaved]")
+    m2 = interleaved({"phugoid": ph_batch, "control": pc_batch}, REPEATS_BATCH)
+    print(f"{N} conditions: phugoid.trim_batch + phugoid.linearize_batch {fmt(m2['phugoid'])} "
+          f"({fmt(m2['phugoid'] / N)} each); python-control loop {fmt(m2['control'])} "
+          f"({fmt(m2['control'] / N)} each)   [medians of {REPEATS_BATCH} interleaved]")
+    print("nonlinear simulation against JSBSim: not here (bench_nonlinear.py, same rate and integrator)")
+    print(f"trim_linearize: single={m1['control'] / m1['phugoid']:.2f}x batch200={m2['control'] / m2['phugoid']:.1f}x")
 
 
 if __name__ == "__main__":

@@ -114,7 +114,7 @@ def test_us76_layer_base_pressures():
 
 
 def test_us76_40000_ft():
-    """Check of the brief's 40,000 ft figure (12 192 m, in the 11-20 km'
+    """Check of the 40,000 ft cruise-high figure of Gehlot et al. (2019) (12 192 m, in the 11-20 km'
     isothermal layer). Derived from the published US76 base values, not copied
     from our output: p = 22632.06 exp(-34.1632 (H - 11000) / 216.65 / 1000)
     (US76 eq. 33b with g0 M0 / R* = 34.1632 K/km'), rho = p / (287.0531 T).
@@ -226,7 +226,7 @@ def test_ardc_xv5a_values(h_ft, rho_printed, a_printed):
 
 def test_ardc_40000_ft_density():
     """ARDC 1959 at 40,000 ft: 5.8727e-4 slug/ft^3 (Anderson's English-unit
-    appendix, the figure the brief quotes), to the printed digits; US76 gives
+    appendix), to the printed digits; US76 gives
     5.8728e-4 here (test_us76_40000_ft)."""
     assert_printed(density(40000.0 * FT, model="ardc1959"), "5.8727e-4",
                    scale=SLUG_PER_FT3)

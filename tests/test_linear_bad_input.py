@@ -217,3 +217,14 @@ def test_per_unit_mass_moments_use_the_inertias_of_the_derivatives_axes(tmp_path
                   d=absolute)
     ea = np.sort_complex(np.linalg.eigvals(phugoid.lateral_model(ab, "c").A))
     np.testing.assert_allclose(eb, ea, rtol=1e-10, atol=1e-12)
+
+
+def test_participation_factors_of_a_defective_matrix_are_finite():
+    """A Jordan block has parallel eigenvectors (singular R): the participation factors that name the
+    control-surface modes are still finite, each column summing to 1 (least-squares left vectors)."""
+    from phugoid.core.controls_free import participation
+
+    _, vecs = np.linalg.eig(np.array([[0.0, 1.0], [0.0, 0.0]]))
+    P = participation(vecs)
+    assert np.all(np.isfinite(P))
+    np.testing.assert_allclose(P.sum(axis=0), 1.0, rtol=1e-12)

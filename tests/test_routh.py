@@ -260,7 +260,7 @@ def polynomials_with_known_roots(draw):
 @given(polynomials_with_known_roots())
 def test_sign_changes_equal_rhp_roots(case):
     c, n_rhp = case
-    # The count the brief asks for: roots with positive real part by numpy.roots.
+    # The independent count: roots with positive real part by numpy.roots.
     n_numpy = int(np.count_nonzero(np.roots(c).real > 0))
     assert n_numpy == n_rhp
     r = routh_hurwitz(c)

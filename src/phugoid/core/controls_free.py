@@ -246,7 +246,12 @@ def participation(vecs):
     Perez-Arriaga, Verghese and Schweppe, "Selective modal analysis",
     IEEE Trans. PAS-101 (1982): p_ki = l_ik r_ki with L = R^-1.
     """
-    L = np.linalg.inv(vecs)
-    P = np.abs(L.T * vecs)
+    try:
+        L = np.linalg.inv(vecs)
+    except np.linalg.LinAlgError:   # a defective matrix (repeated roots): the least-squares left vectors
+        L = np.linalg.pinv(vecs)
+    with np.errstate(all="ignore"):
+        P = np.abs(L.T * vecs)
+    P = np.where(np.isfinite(P), P, 0.0)
     s = P.sum(axis=0)
     return P / np.where(s > 0, s, 1.0)

@@ -13,7 +13,8 @@ Backends for the recursion:
 
 ``"numba"``
     A compiled loop (numba is optional, imported only when this backend is
-    used; the compiled code is cached on disk, ``cache=True``).
+    used; the compiled code is cached on disk, ``cache=True``, or kept in
+    memory for the process where no cache directory is writable).
 ``"numpy"``
     Pure numpy: the samples are grouped in blocks; inside a block the
     response is one block-Toeplitz matrix product, and only the block
@@ -150,7 +151,11 @@ def _numba_kernel():
             import numba
         except ImportError as exc:  # pragma: no cover - depends on install
             raise DataError("backend 'numba' needs numba: pip install 'phugoid[fast]'") from exc
-        _KERNEL = numba.njit(cache=True, nogil=True)(_kernel_py)
+        try:
+            _KERNEL = numba.njit(cache=True, nogil=True)(_kernel_py)
+        except RuntimeError:
+            # no writable cache directory ("no locator available"): compile in memory
+            _KERNEL = numba.njit(nogil=True)(_kernel_py)
     return _KERNEL
 
 

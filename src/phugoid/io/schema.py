@@ -34,7 +34,7 @@ TOP = {
     "atmosphere": ("text", False, "standard atmosphere for speed/density from altitude: `us1976` (default) or `ardc1959`"),
     "geometry": ("table", True, "reference geometry (may be omitted when every condition gives its matrix directly, form c)"),
     "conditions": ("table", True, "named flight conditions"),
-    "controls": ("table", False, "control-surface data (hinge moments, issue 6)"),
+    "controls": ("table", False, "control-surface data (hinge moments, aeroelastic ratios)"),
     "assumed": ("table", False, "modes whose numbers rest on data the source does not give, in every condition: `MODE = \"what is assumed\"`, MODE one of short_period, phugoid, dutch_roll, roll_mode, spiral; their flying-qualities verdicts are marked as estimates"),
 }
 

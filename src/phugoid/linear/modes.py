@@ -278,7 +278,7 @@ def find_modes(model: LinearModel) -> ModeTable:
     modes = []
     for i in neutral_idx:
         modes.append(_make_mode(_neutral_name(model, vecs[:, i]), [complex(vals[i].real, 0)], vecs[:, i], states, ()))
-    # free control surfaces (issue 6): their modes are named by phugoid.linear.controls_free
+    # free control surfaces: their modes are named by phugoid.linear.controls_free
     surf, surf_idx = surface_modes(model, vals, vecs, exclude=neutral_idx)
     modes += surf
     keep = [i for i in range(len(vals)) if i not in neutral_idx and i not in surf_idx]

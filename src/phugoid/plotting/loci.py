@@ -1,4 +1,4 @@
-"""Eigenvalue loci of a parameter study (issue 3): roots in the s-plane and wn, zeta against the parameter."""
+"""Eigenvalue loci of a parameter study: roots in the s-plane and wn, zeta against the parameter."""
 from __future__ import annotations
 
 import numpy as np

@@ -81,16 +81,35 @@ def numba_compile(fn, helpers=()):
     ImportError
         numba is not installed.
     """
-    import numba
-
-    jit = numba.njit(cache=True, nogil=True)
     g = fn.__globals__
     for name in helpers:
         py = getattr(g[name], "py_func", g[name])
         if py not in _COMPILED:
-            _COMPILED[py] = jit(py)
+            _COMPILED[py] = _njit_cached(py)
         g[name] = _COMPILED[py]
-    return jit(fn)
+    return _njit_cached(fn)
+
+
+def _njit_cached(fn):
+    """``numba.njit(cache=True, nogil=True)(fn)``, uncached where no cache directory is writable.
+
+    numba keeps the compiled code in ``NUMBA_CACHE_DIR`` when that is set, else
+    in ``__pycache__`` next to the source or, when that is read-only, in the
+    user's cache directory; where none can be written it refuses
+    ``cache=True`` with a ``RuntimeError`` ("no locator available").  Then the
+    function is compiled in memory, once per process, with the same result.
+
+    Raises
+    ------
+    ImportError
+        numba is not installed.
+    """
+    import numba
+
+    try:
+        return numba.njit(cache=True, nogil=True)(fn)
+    except RuntimeError:
+        return numba.njit(nogil=True)(fn)
 
 
 
