@@ -157,13 +157,20 @@ def test_ambiance_and_builtin_agree():
     np.testing.assert_allclose(a.rho, b.rho, rtol=2e-5)
 
 
-@pytest.mark.skipif(not HAS_AMBIANCE, reason="ambiance not installed")
-def test_auto_uses_ambiance_when_installed():
+def test_auto_is_the_builtin_us76_and_does_not_import_ambiance():
+    """"auto" is US76 itself (the built-in formulas, exact to the standard's tables); the ICAO 1993
+    package is a cross-check on request, and loading it is not paid by every command."""
+    import subprocess
+
     h = np.array([0.0, 5000.0, 30000.0, 85000.0])
     auto = atmosphere(h)
-    amb = atmosphere(h, backend="ambiance")
+    builtin = atmosphere(h, backend="builtin")
     for f in ("T", "p", "rho", "a"):
-        np.testing.assert_array_equal(getattr(auto, f), getattr(amb, f))
+        np.testing.assert_array_equal(getattr(auto, f), getattr(builtin, f))
+    code = ("import sys, phugoid; phugoid.longitudinal_model(phugoid.load_aircraft('boeing747'), 'cruise_high');"
+            "print('ambiance' in sys.modules)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and r.stdout.strip() == "False", r.stderr
 
 
 def test_fallback_without_ambiance(monkeypatch):

@@ -5,11 +5,13 @@ over it:
 
 ``"us1976"``
     U.S. Standard Atmosphere, 1976 (NOAA-S/T 76-1562, also NASA TM-X-74335),
-    lower atmosphere, -5 km to 86 km geometric. When the optional
-    ``ambiance`` package (an implementation of the ICAO Standard Atmosphere,
-    Doc 7488/3, 1993) is installed it is used up to 80 km; our own
-    implementation of the layer formulas is used above 80 km and everywhere
-    when ``ambiance`` is absent (or with ``backend="builtin"``).
+    lower atmosphere, -5 km to 86 km geometric, from our implementation of
+    its layer formulas (checked against the standard's tables,
+    ``tests/test_atmosphere.py``). The optional ``ambiance`` package (an
+    implementation of the ICAO Standard Atmosphere, Doc 7488/3, 1993, which
+    agrees with US76 to 2e-5, see below) is used only when asked for with
+    ``backend="ambiance"``, as an independent cross-check; importing it costs
+    about half a second (it imports scipy.optimize).
 ``"ardc1959"``
     The ARDC Model Atmosphere, 1959 (Minzner, Champion and Pond,
     AFCRC-TR-59-267), the atmosphere of the XV-5A report (GE (1964)), 0 km to
@@ -318,10 +320,10 @@ def atmosphere(h, *, model: str = "us1976", backend: str = "auto") -> Atmosphere
         86000 m. ``"ardc1959"``: ARDC Model Atmosphere 1959, valid -5000 m
         to 90000 m.
     backend : {"auto", "ambiance", "builtin"}, optional
-        For ``"us1976"`` only: ``"auto"`` uses the ``ambiance`` package
-        (ICAO 1993, identical to US76 to 80 km) up to 80 km geometric when it
-        is installed and the built-in layer formulas otherwise;
-        ``"ambiance"`` requires the package; ``"builtin"`` never imports it.
+        For ``"us1976"`` only: ``"auto"`` and ``"builtin"`` use the built-in
+        US76 layer formulas; ``"ambiance"`` uses the ``ambiance`` package
+        (ICAO 1993, which agrees with US76 to 2e-5 up to 80 km geometric)
+        and requires it.
         ``"ardc1959"`` is always built in (``"ambiance"`` is refused).
 
     Returns
@@ -368,7 +370,7 @@ def atmosphere(h, *, model: str = "us1976", backend: str = "auto") -> Atmosphere
     hh = _check_altitude(h, m)
     flat = hh.reshape(-1)
     amb = None
-    if m is US1976 and backend != "builtin":
+    if m is US1976 and backend == "ambiance":
         amb = _ambiance_module()
         if amb is None and backend == "ambiance":
             raise ModelError("backend 'ambiance' needs the ambiance package; install it "
