@@ -7,10 +7,15 @@ status 2; it never shows a traceback for these.
 from __future__ import annotations
 
 
-def _one_line(text) -> str:
-    """``text`` with its line breaks escaped, so that a message naming it stays on one line."""
+_LINE_BREAKS = frozenset("\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029")  # where str.splitlines splits
+
+
+def one_line(text) -> str:
+    """``text`` as printed in a one-line message: its line breaks escaped (``\\n``), the rest as it is."""
     s = str(text)
-    return s if s == " ".join(s.splitlines()) and "\n" not in s else s.encode("unicode_escape").decode("ascii")
+    if _LINE_BREAKS.isdisjoint(s):
+        return s
+    return "".join(c.encode("unicode_escape").decode("ascii") if c in _LINE_BREAKS else c for c in s)
 
 
 class PhugoidError(Exception):
@@ -24,11 +29,11 @@ class PhugoidError(Exception):
                  condition: str | None = None, key: str | None = None):
         where = []
         if source:
-            where.append(_one_line(source))
+            where.append(one_line(source))
         if condition:
-            where.append(f"condition '{_one_line(condition)}'")
+            where.append(f"condition '{one_line(condition)}'")
         if key:
-            where.append(f"key '{_one_line(key)}'")
+            where.append(f"key '{one_line(key)}'")
         prefix = ", ".join(where)
         super().__init__(f"{prefix}: {message}" if prefix else message)
         self.message = message

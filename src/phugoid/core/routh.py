@@ -116,6 +116,19 @@ def _construct(c: np.ndarray, *, rtol: float, epsilon: float) -> _Construction:
     return _Construction(arr, tuple(eps_rows), tuple(zero_rows))
 
 
+def _finite_construction(c, *, rtol, epsilon):
+    """The Routh array of ``c`` and, for a quartic, its named conditions; a DataError when either
+    overflows (coefficients spanning too many orders of magnitude)."""
+    with np.errstate(all="ignore"):
+        built = _construct(c, rtol=rtol, epsilon=epsilon)
+        quartic = QuarticConditions.from_coefficients(c) if c.size == 5 else None
+    if not np.all(np.isfinite(built.array)) or (quartic is not None and not np.isfinite(quartic.R)):
+        raise DataError("the Routh array overflows: the coefficients span too many orders of magnitude "
+                        f"(largest {np.max(np.abs(c)):.3g}, smallest nonzero "
+                        f"{np.min(np.abs(c[c != 0])):.3g})", key="coefficients")
+    return built, quartic
+
+
 def routh_array(coefficients, *, rtol: float = DEFAULT_RTOL,
                 epsilon: float = DEFAULT_EPSILON) -> tuple[np.ndarray, np.ndarray]:
     """Routh array and its first column for a real polynomial.
@@ -165,14 +178,7 @@ def routh_array(coefficients, *, rtol: float = DEFAULT_RTOL,
     [1.0, 2.0, 1.0, -6.0, 5.0]
     """
     c = _as_coefficients(coefficients)
-    with np.errstate(all="ignore"):
-        built = _construct(c, rtol=rtol, epsilon=epsilon)
-        quartic = QuarticConditions.from_coefficients(c) if c.size == 5 else None
-    if not np.all(np.isfinite(built.array)) or (quartic is not None and not all(
-            np.isfinite(getattr(quartic, f, 0.0)) for f in ("R",))):
-        raise DataError("the Routh array overflows: the coefficients span too many orders of magnitude "
-                        f"(largest {np.max(np.abs(c)):.3g}, smallest nonzero "
-                        f"{np.min(np.abs(c[c != 0])):.3g})", key="coefficients")
+    built, _ = _finite_construction(c, rtol=rtol, epsilon=epsilon)
     arr = built.array
     arr.flags.writeable = False
     return arr, arr[:, 0]
@@ -412,14 +418,7 @@ def routh_hurwitz(coefficients, *, rtol: float = DEFAULT_RTOL,
     2
     """
     c = _as_coefficients(coefficients)
-    with np.errstate(all="ignore"):
-        built = _construct(c, rtol=rtol, epsilon=epsilon)
-        quartic = QuarticConditions.from_coefficients(c) if c.size == 5 else None
-    if not np.all(np.isfinite(built.array)) or (quartic is not None and not all(
-            np.isfinite(getattr(quartic, f, 0.0)) for f in ("R",))):
-        raise DataError("the Routh array overflows: the coefficients span too many orders of magnitude "
-                        f"(largest {np.max(np.abs(c)):.3g}, smallest nonzero "
-                        f"{np.min(np.abs(c[c != 0])):.3g})", key="coefficients")
+    built, quartic = _finite_construction(c, rtol=rtol, epsilon=epsilon)
     arr = built.array
     arr.flags.writeable = False
     col = arr[:, 0]

@@ -18,12 +18,12 @@ import numpy as np
 from phugoid import units as U
 from phugoid.aircraft import Aircraft, FlightCondition, Geometry, MatrixData, rotate_inertia
 from phugoid.core.atmosphere import atmosphere
-from phugoid.errors import DataError, PhugoidError, UnknownAircraftError
+from phugoid.errors import DataError, PhugoidError, UnknownAircraftError, one_line as _show
 from phugoid.io import schema as S
 from phugoid.io.schema import INPUT_KIND as _INPUT_KIND, MAX_NONDIM, MAX_PER_MASS, RANGES, STATE_KIND as _STATE_KIND
 from phugoid.io.schema import angle as _angle, check_keys as _check_keys, close_match as _close_match
 from phugoid.io.schema import complete_states as _complete, in_range as _in_range, matrix as _matrix
-from phugoid.io.schema import matrix_to_si as _to_si, number as _number, short as _short, show as _show
+from phugoid.io.schema import matrix_to_si as _to_si, number as _number, short as _short
 from phugoid.io.schema import strings as _strings, table as _table, text as _text, unit_factors as _units
 from phugoid.io.controls import parse_controls
 

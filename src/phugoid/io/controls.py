@@ -12,8 +12,8 @@ from __future__ import annotations
 import math
 
 from phugoid import units as U
-from phugoid.errors import DataError
-from phugoid.io.schema import MAX_NONDIM, close_match, short as _short, show as _show
+from phugoid.errors import DataError, one_line as _show
+from phugoid.io.schema import MAX_NONDIM, close_match, short as _short
 from phugoid.surfaces import PART_KEYS, RATIO_NAMES, AeroelasticData, Controls, ElasticRatios, HingeSurface
 
 SURFACE_KEYS = {

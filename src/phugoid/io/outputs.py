@@ -10,7 +10,7 @@ finished output.  :class:`OutputFiles` does it in three steps:
    command's input files, and not a device, FIFO or socket; it then creates
    an empty temporary file beside the target, so that a directory that cannot
    be written (``/proc``, a read-only mount) is reported here too.
-2. The command writes each output into :meth:`OutputFiles.temporary`.
+2. The command writes each output into the temporary file that :meth:`OutputFiles.add` returned.
 3. :meth:`OutputFiles.commit` renames every temporary file over its target;
    :meth:`OutputFiles.discard` (or leaving the ``with`` block on an error)
    removes them and leaves the targets untouched.
@@ -135,13 +135,6 @@ class OutputFiles:
         os.close(fd)
         self._staged.append((target, Path(tmp), flag))
         return Path(tmp)
-
-    def temporary(self, path) -> Path:
-        """The temporary file staged for output ``path``."""
-        for target, tmp, _ in self._staged:
-            if same_file(target, Path(os.path.realpath(path))) or target == Path(path):
-                return tmp
-        raise KeyError(path)
 
     def commit(self) -> None:
         """Rename every temporary file over its target (the targets keep their permissions)."""

@@ -20,7 +20,7 @@ import reprlib
 import numpy as np
 
 from phugoid import units as U
-from phugoid.errors import DataError
+from phugoid.errors import DataError, one_line as show
 
 # Top level -----------------------------------------------------------------
 TOP = {
@@ -194,17 +194,6 @@ LAT_STATES = ("beta", "v", "p", "r", "phi", "psi")
 
 
 # Checks of single values ------------------------------------------------------
-_LINE_BREAKS = frozenset("\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029")  # where str.splitlines splits
-
-
-def show(text) -> str:
-    """``text`` as printed in a one-line message: its line breaks escaped (``\\n``), the rest as it is."""
-    s = str(text)
-    if _LINE_BREAKS.isdisjoint(s):
-        return s
-    return "".join(c.encode("unicode_escape").decode("ascii") if c in _LINE_BREAKS else c for c in s)
-
-
 _REPR = reprlib.Repr()
 _REPR.maxstring, _REPR.maxother, _REPR.maxlevel, _REPR.maxlist, _REPR.maxdict = 60, 60, 3, 6, 4
 

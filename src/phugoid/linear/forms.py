@@ -207,6 +207,13 @@ def _suspects(aircraft: Aircraft, cond: FlightCondition) -> list[str]:
     return out
 
 
+def _naming_suspects(aircraft, cond, what: str) -> ModelError:
+    """A ModelError saying ``what`` went wrong and which keys of ``cond`` to check (the first as its key)."""
+    keys = _suspects(aircraft, cond)
+    why = f"check {', '.join(keys[:3])}" if keys else "check the derivatives, mass and inertias"
+    return ModelError(f"{what}: {why}", key=keys[0].split(" ")[0] if keys else None)
+
+
 def _guarded(build, aircraft, cond, axes):
     """``build(aircraft, cond)`` with numerical failures (a singular mass matrix, overflow) reported
     as a ModelError naming the suspect key."""
@@ -214,10 +221,8 @@ def _guarded(build, aircraft, cond, axes):
         with np.errstate(all="ignore"):
             return build(aircraft, cond)
     except (np.linalg.LinAlgError, ZeroDivisionError, OverflowError) as exc:
-        keys = _suspects(aircraft, cond)
-        why = f"check {', '.join(keys[:3])}" if keys else "check the derivatives, mass and inertias"
-        raise ModelError(f"the {axes} model cannot be built ({type(exc).__name__}: {exc}): {why}",
-                         key=keys[0].split(" ")[0] if keys else None) from None
+        raise _naming_suspects(aircraft, cond, f"the {axes} model cannot be built ({type(exc).__name__}: {exc})") \
+            from None
 
 
 def _checked(aircraft: Aircraft, cond: FlightCondition, A, B, axes: str):
@@ -228,10 +233,7 @@ def _checked(aircraft: Aircraft, cond: FlightCondition, A, B, axes: str):
             <= MAX_ENTRY
     if fine:
         return A, B
-    keys = _suspects(aircraft, cond)
-    why = f"check {', '.join(keys[:3])}" if keys else "check the derivatives, mass and inertias"
-    raise ModelError(f"the {axes} model is not finite or has entries above {MAX_ENTRY:g} (SI): {why}",
-                     key=keys[0].split(" ")[0] if keys else None)
+    raise _naming_suspects(aircraft, cond, f"the {axes} model is not finite or has entries above {MAX_ENTRY:g} (SI)")
 
 
 @names_the_aircraft

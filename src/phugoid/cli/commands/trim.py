@@ -7,8 +7,6 @@ least-squares solution); the equations it balances are those of
 from __future__ import annotations
 
 import math
-import sys
-import warnings
 
 from phugoid.cli.common import add_aircraft_args, dumps, finite_float
 
@@ -49,7 +47,8 @@ def add_model_args(p):
 
 
 def trim_from_args(args):
-    """The trim point of the command line; phugoid's warnings go to stderr as one line each."""
+    """The trim point of the command line (phugoid's warnings reach stderr as one line each through
+    :func:`phugoid.cli.main.main`)."""
     from phugoid import load_aircraft
     from phugoid.nonlinear.model import nonlinear_model
     from phugoid.nonlinear.trim import trim
@@ -59,31 +58,21 @@ def trim_from_args(args):
 
     ac = load_aircraft(args.aircraft)
     cond = ac.condition(args.condition)
-    caught = []
+    model = nonlinear_model(ac, cond, reference=args.reference)
+    f = FT if args.units == "imperial" else 1.0
+    V = model.V_ref if args.speed is None else args.speed * f
+    h = model.h_ref if args.altitude is None else args.altitude * f
+    gamma, turn_rate = math.radians(args.gamma_deg), math.radians(args.turn_rate_degps)
+    check_request(model, V=V, h=h, gamma=gamma, turn_rate=turn_rate, max_throttle=args.max_throttle,
+                  names=OPTIONS)
     try:
-        with warnings.catch_warnings(record=True) as caught:
-            model = nonlinear_model(ac, cond, reference=args.reference)
-            f = FT if args.units == "imperial" else 1.0
-            V = model.V_ref if args.speed is None else args.speed * f
-            h = model.h_ref if args.altitude is None else args.altitude * f
-            gamma, turn_rate = math.radians(args.gamma_deg), math.radians(args.turn_rate_degps)
-            check_request(model, V=V, h=h, gamma=gamma, turn_rate=turn_rate, max_throttle=args.max_throttle,
-                          names=OPTIONS)
-            try:
-                return trim(model, V=V, h=h, gamma=gamma, turn_rate=turn_rate, max_throttle=args.max_throttle,
-                            on_max_throttle="raise" if args.max_throttle_strict else "warn")
-            except TrimError as exc:
-                if THROTTLE_HINT not in str(exc):
-                    raise
-                raise TrimError(str(exc).replace(THROTTLE_HINT, "; allow more with --max-throttle, or drop "
-                                                 "--max-throttle-strict"), residual=exc.residual,
-                                point=exc.point) from None
-    finally:
-        for w in caught:
-            if w.category.__module__.startswith("phugoid"):
-                print(f"phugoid: warning: {' '.join(str(w.message).split())}", file=sys.stderr)
-            else:
-                warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+        return trim(model, V=V, h=h, gamma=gamma, turn_rate=turn_rate, max_throttle=args.max_throttle,
+                    on_max_throttle="raise" if args.max_throttle_strict else "warn")
+    except TrimError as exc:
+        if THROTTLE_HINT not in str(exc):
+            raise
+        raise TrimError(str(exc).replace(THROTTLE_HINT, "; allow more with --max-throttle, or drop "
+                                         "--max-throttle-strict"), residual=exc.residual, point=exc.point) from None
 
 
 def add_arguments(p):
