@@ -7,22 +7,24 @@ return the state history; both discretise with the exact zero-order hold
 (``expm`` of the augmented matrix) on every call:
 
 * phugoid: ``phugoid.simulate_linear(model, t, {"elevator": de}, outputs=())`` (states
-  only, the work lsim does), with ``backend="auto"`` as a user calls it, and with
-  ``backend="numpy"`` and ``backend="numba"`` named;
+  only, the work lsim does), with ``backend="auto"`` as a user calls it (numba when it is
+  installed), and with ``backend="numpy"`` and ``backend="numba"`` named;
 * scipy: ``scipy.signal.lsim((A, B, I, 0), de, t, interp=False)``.
 
-The call with phugoid's default derived outputs (gamma, n_z, h: one more integrated state)
-is timed too and printed, not in a ratio.  Results are checked equal (largest difference
-over each state's largest magnitude below 1e-9) before timing.  Imports, the first call
-(numpy warm-up, or the numba compile / on-disk cache load) are printed on their own lines.
-``backend="auto"`` picks numba only for large problems or once the kernel is loaded, so the
-``auto`` figures are measured first, before the numba kernel is touched.
+Each phugoid variant is timed against lsim in its own interleaved series (medians of the
+same number of repetitions).  Two more calls are timed and printed, not in a ratio:
+phugoid's default derived outputs (gamma, n_z, h: one more integrated state), and an
+input that changes at every sample (random), which the compiled kernel steps sample by
+sample instead of filling the doublet's long constant stretches by doubling.  Results
+are checked equal (largest difference over each state's largest magnitude below 1e-9)
+before timing.  Imports and the first call (numba's import and the load of its on-disk
+cache, or a compile the very first time) are printed on their own lines.
 
 Last line:
 
     linear_sim: vs_lsim=<x>x numpy_vs_lsim=<x>x numba_vs_lsim=<x>x
 
-Run: python benchmarks/bench_linear_sim.py   (about 5-10 s)
+Run: python benchmarks/bench_linear_sim.py   (about 10 s)
 """
 from __future__ import annotations
 
@@ -59,66 +61,66 @@ def main():
     model = phugoid.longitudinal_model(phugoid.load_aircraft("boeing747"), "cruise_high")
     t = np.arange(12001) * 0.025
     de = doublet(t, np.radians(1.0), 1.0, 1.0)
+    dense = np.radians(0.5) * np.random.default_rng(12).standard_normal(t.size)
     n = model.n_states
     A = np.asarray(model.A, dtype=float)
     B = np.asarray(model.B, dtype=float)[:, [model.input_index("elevator")]]
     sys_ss = (A, B, np.eye(n), np.zeros((n, 1)))
     print(f"model: {model.name}, {n} states, {t.size} samples (dt = {t[1] - t[0]:g} s), elevator doublet")
 
-    def ours(backend):
-        return lambda: phugoid.simulate_linear(model, t, {"elevator": de}, outputs=(), backend=backend)
+    def ours(backend, u=de):
+        return lambda: phugoid.simulate_linear(model, t, {"elevator": u}, outputs=(), backend=backend)
 
     def ours_default():
         return phugoid.simulate_linear(model, t, {"elevator": de})
 
-    def theirs():
-        return scipy.signal.lsim(sys_ss, de, t, interp=False)
+    def theirs(u=de):
+        return scipy.signal.lsim(sys_ss, u, t, interp=False)
 
     numba_loaded_before = "numba" in sys.modules
     t_first, th = timed_once(ours("auto"))
-    auto_backend = "numba" if ("numba" in sys.modules and not numba_loaded_before) else "numpy"
+    loaded = "numba" in sys.modules and not numba_loaded_before
     print(f"first call of simulate_linear(backend='auto') in this process: {fmt(t_first)} "
-          f"(ran {auto_backend}: numba {'loaded' if auto_backend == 'numba' else 'not loaded'} by the call)")
+          f"(ran {th.backend}{': numba imported and its kernel loaded from the on-disk cache' if loaded else ''}; "
+          f"outside the timed regions)")
     _, _, x_ref = theirs()
     x_ref = np.asarray(x_ref).reshape(t.size, n)
-    scale = np.max(np.abs(x_ref), axis=0)
 
-    def check(label, th_):
-        err = float(np.max(np.abs(np.asarray(th_.states) - x_ref) / scale))
+    def check(label, th_, ref=x_ref):
+        scale = np.max(np.abs(ref), axis=0)
+        err = float(np.max(np.abs(np.asarray(th_.states) - ref) / scale))
         print(f"check {label}: largest difference over each state's largest magnitude {err:.1e} "
-              f"(tolerance {TOL:g})")
+              f"(tolerance {TOL:g}; ran {th_.backend})")
         if not err < TOL:
             raise SystemExit(f"{label}: result differs from scipy.signal.lsim by {err:.2e} > {TOL:g}")
 
     check("simulate_linear auto vs lsim", th)
     check("simulate_linear numpy vs lsim", ours("numpy")())
-    th_def = ours_default()
-    if not np.allclose(th_def.states, x_ref, rtol=0, atol=TOL * scale.max()):
-        raise SystemExit("simulate_linear with default outputs: states differ from lsim")
-
-    med = interleaved({"auto": ours("auto"), "numpy": ours("numpy"), "default": ours_default,
-                       "lsim": theirs}, REPEATS)
-    print(f"simulate_linear(outputs=(), backend='auto' -> {auto_backend}): {fmt(med['auto'])}")
-    print(f"simulate_linear(outputs=(), backend='numpy'):          {fmt(med['numpy'])}")
-    print(f"simulate_linear default outputs (gamma, n_z, h), auto:  {fmt(med['default'])} (not in a ratio)")
-    print(f"scipy.signal.lsim(interp=False):                        {fmt(med['lsim'])}"
-          f"   [medians of {REPEATS} interleaved]")
-
     try:
-        t_jit, th_nb = timed_once(ours("numba"))
+        th_nb = ours("numba")()
     except phugoid.PhugoidError as exc:  # numba not installed
         print(f"numba backend: unavailable ({exc})")
-        ratio_nb = float("nan")
+        th_nb = None
     else:
-        print(f"numba kernel, first call of simulate_linear(backend='numba'): {fmt(t_jit)} "
-              f"(compile or on-disk cache load, once per process; outside the timed regions)")
         check("simulate_linear numba vs lsim", th_nb)
-        med2 = interleaved({"numba": ours("numba"), "lsim": theirs}, REPEATS)
-        ratio_nb = med2["lsim"] / med2["numba"]
-        print(f"simulate_linear(outputs=(), backend='numba'): {fmt(med2['numba'])}; "
-              f"scipy.signal.lsim: {fmt(med2['lsim'])}   [medians of {REPEATS} interleaved]")
-    print(f"linear_sim: vs_lsim={med['lsim'] / med['auto']:.1f}x numpy_vs_lsim={med['lsim'] / med['numpy']:.1f}x "
-          f"numba_vs_lsim={ratio_nb:.1f}x")
+    check("simulate_linear default outputs vs lsim (states)", ours_default())
+    _, _, x_dense = theirs(dense)
+    check("simulate_linear auto, dense input vs lsim", ours("auto", dense)(), np.asarray(x_dense).reshape(t.size, n))
+
+    def versus(label, fn, lsim_fn=theirs):
+        med = interleaved({"ours": fn, "lsim": lsim_fn}, REPEATS)
+        print(f"{label}: {fmt(med['ours'])}; scipy.signal.lsim: {fmt(med['lsim'])}   "
+              f"[medians of {REPEATS} interleaved]")
+        return med["lsim"] / med["ours"]
+
+    ratio_auto = versus(f"simulate_linear(outputs=(), backend='auto' -> {th.backend})", ours("auto"))
+    ratio_np = versus("simulate_linear(outputs=(), backend='numpy')", ours("numpy"))
+    ratio_nb = versus("simulate_linear(outputs=(), backend='numba')", ours("numba")) if th_nb else float("nan")
+    r_def = versus("simulate_linear default outputs (gamma, n_z, h), auto [not in a ratio]", ours_default)
+    r_dense = versus("simulate_linear(outputs=(), auto), random input changing at every sample [not in a ratio]",
+                     ours("auto", dense), lambda: theirs(dense))
+    print(f"(ratios not in the last line: default outputs {r_def:.1f}x, random input {r_dense:.1f}x)")
+    print(f"linear_sim: vs_lsim={ratio_auto:.1f}x numpy_vs_lsim={ratio_np:.1f}x numba_vs_lsim={ratio_nb:.1f}x")
 
 
 if __name__ == "__main__":

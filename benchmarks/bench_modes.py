@@ -14,9 +14,9 @@ Aircraft: the XV-5A (derivatives tabulated in Mach and altitude), longitudinal a
   scaled to N; at every other N it runs on all of them.
 
 The eigenvalues are checked equal (per system, largest difference over the largest magnitude
-below 1e-9) before timing.  Imports and the first ``sweep`` call at each N (it includes the numba
-compile or its on-disk cache load, when numba is installed and N is large enough) are printed on their own lines, outside the timed
-regions.  Each ratio is python-control's time over phugoid's for the same N systems (medians
+below 1e-9) before timing.  Imports and the first ``sweep`` call at each N (with the default backend
+nothing is compiled; it includes anything loaded lazily on first use) are printed on their own lines,
+outside the timed regions.  Each ratio is python-control's time over phugoid's for the same N systems (medians
 of the same number of interleaved repetitions).
 
 Last line:
@@ -97,10 +97,9 @@ def main():
         def ours(mach=mach, alt=alt):
             return phugoid.sweep(ac, mach=mach, altitude=alt, axes=("longitudinal",))
 
-        # the compiled kernels load on the first call large enough to use them: print every first call
+        # print every first call (anything loaded lazily on first use would show here)
         t_first, _ = timed_once(ours)
-        print(f"first call of sweep at N = {N} (includes any numba compile or on-disk cache load, "
-              f"once per process): {fmt(t_first)}")
+        print(f"first call of sweep at N = {N} in this process: {fmt(t_first)}")
         res = ours()
         if res.size != N:
             raise SystemExit(f"sweep returned {res.size} points, expected {N}")

@@ -10,6 +10,10 @@ F, G at the trim point.
 * phugoid, one condition: ``phugoid.trim(model, V=..., h=...)`` + ``phugoid.linearize(point)``;
 * phugoid, 200 conditions (20 speeds x 10 altitudes) at once: ``phugoid.trim_batch`` +
   ``phugoid.linearize_batch``;
+  both with the default ``backend="auto"``, which runs the compiled kernels
+  (:mod:`phugoid.nonlinear.compiled`: Newton and central differences in numba loops) once numba
+  is loaded in the process: here it is imported on the import line and its cached kernels are
+  loaded (or compiled, on a first run) on their own line, outside every timed region;
 * python-control, in its best fair form: ``control.nlsys`` on a hand-written scalar model
   function (below; the same equations and numbers as phugoid's model, checked equal to 1e-12
   before timing, not phugoid's general vectorised function), ``control.find_operating_point``
@@ -47,8 +51,13 @@ try:
 except ImportError:  # pragma: no cover
     control = None
 t3_import = time.perf_counter()
+try:
+    import numba  # noqa: E402, F401
+except ImportError:  # pragma: no cover
+    numba = None
+t4_import = time.perf_counter()
 
-from _timing import fmt, interleaved, machine  # noqa: E402
+from _timing import fmt, interleaved, machine, timed_once  # noqa: E402
 
 REPEATS_SINGLE = 21
 REPEATS_BATCH = 5
@@ -111,7 +120,8 @@ def hand_model(model):
 
 def main():
     print(f"imports: numpy + phugoid {fmt(t1_import - t0_import)}, phugoid.trim/linearize (lazy) "
-          f"{fmt(t2_import - t1_import)}, control {fmt(t3_import - t2_import)} (outside every timed region)")
+          f"{fmt(t2_import - t1_import)}, control {fmt(t3_import - t2_import)}, numba {fmt(t4_import - t3_import)} "
+          f"(outside every timed region)")
     print(machine())
     if control is None:
         print("python-control is not installed: pip install 'phugoid[control]'")
@@ -131,6 +141,19 @@ def main():
     N = V.size
     print(f"model: {model.name}, hybrid states, {N} level-flight conditions "
           f"(V {V.min():.0f}-{V.max():.0f} m/s, h {h.min():.0f}-{h.max():.0f} m)")
+
+    if numba is not None:
+        def load_kernels():
+            pt = phugoid.trim(model, backend="numba")
+            phugoid.linearize(pt, backend="numba")
+            res = phugoid.trim_batch(model, V[:2], h[:2], backend="numba")
+            phugoid.linearize_batch(model, res["x"], res["u"], form="hybrid", h=h[:2], backend="numba")
+
+        t_jit, _ = timed_once(load_kernels)
+        print(f"numba kernels: compile (first run) or cache load {fmt(t_jit)} (outside every timed region); "
+              f"backend 'auto' runs them from here on")
+    else:
+        print("numba is not installed: phugoid runs its Python right-hand side (pip install 'phugoid[fast]')")
 
     f = hand_model(model)
     rng = np.random.default_rng(1)
@@ -194,7 +217,6 @@ def main():
     print(f"{N} conditions: phugoid.trim_batch + phugoid.linearize_batch {fmt(m2['phugoid'])} "
           f"({fmt(m2['phugoid'] / N)} each); python-control loop {fmt(m2['control'])} "
           f"({fmt(m2['control'] / N)} each)   [medians of {REPEATS_BATCH} interleaved]")
-    print("nonlinear simulation against JSBSim: not here (bench_nonlinear.py, same rate and integrator)")
     print(f"trim_linearize: single={m1['control'] / m1['phugoid']:.2f}x batch200={m2['control'] / m2['phugoid']:.1f}x")
 
 

@@ -43,3 +43,15 @@ def test_python_examples_in_the_docs_run(name, code, tmp_path, monkeypatch):
     matplotlib.use("Agg")
     monkeypatch.chdir(tmp_path)
     exec(compile(code, name, "exec"), {"__name__": "__docs__"})
+
+
+def test_readme_benchmark_block_is_one_run_of_every_benchmark():
+    """The README's benchmark numbers are the last lines of one ``benchmarks/run_all.py`` run: one line
+    per ``bench_*.py`` (named as the script prints it), none failed, and the machine named."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = text.split("<!-- benchmarks:begin -->", 1)[1].split("<!-- benchmarks:end -->", 1)[0]
+    assert "logical cores" in block.split("```", 1)[0]
+    lines = [ln for ln in block.split("```", 2)[1].splitlines() if ln.strip()]
+    names = sorted(p.stem[len("bench_"):] for p in (ROOT / "benchmarks").glob("bench_*.py"))
+    assert sorted(ln.split(":", 1)[0] for ln in lines) == names
+    assert not [ln for ln in lines if "FAILED" in ln or "nan" in ln]

@@ -121,15 +121,43 @@ def test_lsim_errors():
         lsim_zoh(F, G, np.zeros((11, 2)), t, np.zeros(3))
 
 
-def test_single_run_imports_neither_numba_nor_scipy_signal():
-    """A single simulation (what one CLI call does) must not pay numba's import
-    and compile cost: the auto backend uses the pure-numpy path."""
-    code = ("import sys, numpy as np; from phugoid.linear.response import simulate_linear; "
+_ONE_RUN = ("import sys, numpy as np; from phugoid.linear.response import simulate_linear; "
             "from phugoid.linear.model import LinearModel; "
             "m = LinearModel(np.array([[-1.0]]), np.array([[1.0]]), ('x',), ('m',), ('elevator',), ('rad',)); "
-            "t = np.arange(12001) * 0.025; simulate_linear(m, t, {'elevator': np.ones(t.size)}); "
+            "t = np.arange(12001) * 0.025; th = simulate_linear(m, t, {{'elevator': np.ones(t.size)}}{kw}); ")
+
+
+def test_single_run_imports_neither_numba_nor_scipy_signal():
+    """backend="numpy" (the fallback, and the choice of a caller who wants no start-up cost)
+    imports neither numba nor scipy.signal, and says it ran numpy."""
+    code = (_ONE_RUN.format(kw=", backend='numpy'")
+            + "assert th.backend == 'numpy', th.backend; "
             "assert 'numba' not in sys.modules, 'numba imported'; "
             "assert 'scipy.signal' not in sys.modules, 'scipy.signal imported'")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+
+
+def test_single_run_auto_uses_numba_when_installed_and_says_so():
+    """backend="auto" runs the compiled kernel when numba is installed (its result says
+    "numba"), else numpy; neither imports scipy.signal."""
+    code = (_ONE_RUN.format(kw="")
+            + f"assert th.backend == {'numba' if HAVE_NUMBA else 'numpy'!r}, th.backend; "
+            + "assert 'scipy.signal' not in sys.modules, 'scipy.signal imported'")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+
+
+def test_single_run_auto_without_numba_runs_numpy():
+    """Where numba cannot be imported, backend="auto" runs numpy (and says so); backend="numba"
+    raises a DataError naming the extra to install."""
+    code = ("import sys; sys.modules['numba'] = None; "
+            + _ONE_RUN.format(kw="")
+            + "assert th.backend == 'numpy', th.backend; "
+            "from phugoid.errors import DataError\n"
+            "try:\n    simulate_linear(m, t, {'elevator': 1.0}, backend='numba')\n"
+            "except DataError as e:\n    assert 'phugoid[fast]' in str(e)\n"
+            "else:\n    raise SystemExit('no error')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
 

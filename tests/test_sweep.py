@@ -26,7 +26,7 @@ from phugoid.envelope.sweep import sweep
 from phugoid.envelope.tabulated import table_data
 from phugoid.units import FT
 
-BACKENDS = ["numpy"] + (["numba"] if modal.numba_available() else [])
+BACKENDS = ["numpy", "poly", "auto"] + (["numba"] if modal.numba_available() else [])
 
 
 @pytest.fixture(scope="module")

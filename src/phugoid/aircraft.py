@@ -6,6 +6,7 @@ Objects are frozen: :meth:`Aircraft.with_condition` and
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import Mapping
@@ -131,17 +132,35 @@ class FlightCondition:
         I_zs = I_x sin^2 a + I_z cos^2 a + I_xz sin 2a,
         I_xzs = (I_x - I_z)/2 sin 2a + I_xz cos 2a.
         """
+        return self._stability_inertias
+
+    def body_inertias(self) -> tuple[float, float, float, float]:
+        """(Ix, Iy, Iz, Ixz) in body axes [kg m^2]."""
+        return self._body_inertias
+
+    # Derived once per object from this condition's own (frozen) fields, on first use: not fields,
+    # so dataclasses.replace gives a new condition that derives them afresh.
+    @functools.cached_property
+    def _stability_inertias(self) -> tuple[float, float, float, float]:
         if self.inertia_axes == "stability":
             return self.Ix, self.Iy, self.Iz, self.Ixz
         ix, iz, ixz = rotate_inertia(self.Ix, self.Iz, self.Ixz, self.alpha0)
         return ix, self.Iy, iz, ixz
 
-    def body_inertias(self) -> tuple[float, float, float, float]:
-        """(Ix, Iy, Iz, Ixz) in body axes [kg m^2]."""
+    @functools.cached_property
+    def _body_inertias(self) -> tuple[float, float, float, float]:
         if self.inertia_axes == "body":
             return self.Ix, self.Iy, self.Iz, self.Ixz
         ix, iz, ixz = rotate_inertia(self.Ix, self.Iz, self.Ixz, -self.alpha0)
         return ix, self.Iy, iz, ixz
+
+    @functools.cached_property
+    def _derived(self) -> dict:
+        """A store, kept on this object, of quantities that depend only on this condition's own
+        fields (e.g. the control columns of each axis, which :mod:`phugoid.linear.forms` works out
+        on first use).  Not a field and not compared; :func:`dataclasses.replace` gives a new
+        condition with an empty store.  Never holds results that depend on other arguments."""
+        return {}
 
 
 def rotate_inertia(Ix, Iz, Ixz, eps):
@@ -150,8 +169,9 @@ def rotate_inertia(Ix, Iz, Ixz, eps):
     Going from body to stability axes, eps = alpha0 (the stability x axis lies
     alpha0 below the body x axis).  Returns (Ix', Iz', Ixz') [kg m^2].
     """
-    c2, s2 = np.cos(eps) ** 2, np.sin(eps) ** 2
-    s2e, c2e = np.sin(2 * eps), np.cos(2 * eps)
+    eps = float(eps)
+    c2, s2 = math.cos(eps) ** 2, math.sin(eps) ** 2
+    s2e, c2e = math.sin(2 * eps), math.cos(2 * eps)
     ix = Ix * c2 + Iz * s2 - Ixz * s2e
     iz = Ix * s2 + Iz * c2 + Ixz * s2e
     ixz = 0.5 * (Ix - Iz) * s2e + Ixz * c2e
@@ -195,12 +215,20 @@ class Aircraft:
             raise UnknownConditionError(
                 f"aircraft has {len(self.conditions)} conditions, choose one with --condition "
                 f"({', '.join(self.condition_names)}) or use --all", source=self.path or self.name)
-        for c in self.conditions:
-            if c.name == name:
-                return c
+        c = self._by_name.get(name)
+        if c is not None:
+            return c
         raise UnknownConditionError(
             f"unknown condition; expected one of: {', '.join(self.condition_names)}",
             source=self.path or self.name, condition=name)
+
+    @functools.cached_property
+    def _by_name(self) -> dict:
+        # the conditions by name (the first of a name, as a search would find it), once per object
+        out = {}
+        for c in self.conditions:
+            out.setdefault(c.name, c)
+        return out
 
     def with_condition(self, cond: FlightCondition) -> "Aircraft":
         """A new Aircraft with ``cond`` added (or replacing the one of the same name)."""

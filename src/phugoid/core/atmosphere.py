@@ -78,6 +78,8 @@ implemented here. Below sea level the troposphere gradient is extended to
 """
 from __future__ import annotations
 
+import bisect
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -89,6 +91,8 @@ __all__ = [
     "atmosphere",
     "density",
     "speed_of_sound",
+    "density_and_speed_of_sound",
+    "density_and_speed_of_sound_one",
     "geopotential_altitude",
     "MODELS",
 ]
@@ -172,6 +176,12 @@ def _layer_bases(m: _Model) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndar
 
 
 _BASES = {name: _layer_bases(m) for name, m in MODELS.items()}
+#: per model: the exponent g0 M0/(R* L) of each gradient layer (1 where isothermal) and g0 M0/R*
+_EXPONENTS = {name: (m.g0 * m.M0 / m.R_star / np.where(_BASES[name][1] == 0.0, 1.0, _BASES[name][1]),
+                     m.g0 * m.M0 / m.R_star) for name, m in MODELS.items()}
+_ISO = {name: _BASES[name][1] == 0.0 for name in MODELS}
+#: the same layer data as Python floats, for the scalar path of :func:`density_and_speed_of_sound`
+_LISTS = {name: tuple(x.tolist() for x in _BASES[name]) + (_EXPONENTS[name][0].tolist(),) for name in MODELS}
 
 
 @dataclass(frozen=True)
@@ -226,10 +236,12 @@ def _check_altitude(h, m: _Model) -> np.ndarray:
         h = np.array(h, dtype=float)
     except (TypeError, ValueError):
         raise DataError("altitude must be a real number or an array of real numbers [m]") from None
-    if not np.all(np.isfinite(h)):
+    if h.size and h.min() >= m.h_min and h.max() <= m.h_max:      # False for nan as well
+        return h
+    if not np.isfinite(h).all():
         raise DataError("altitude must be finite [m]")
     bad = (h < m.h_min) | (h > m.h_max)
-    if np.any(bad):
+    if bad.any():
         first = h[bad].flat[0]
         count = int(np.count_nonzero(bad))
         more = f" ({count} values out of range)" if count > 1 else ""
@@ -267,19 +279,21 @@ def geopotential_altitude(h, *, model: str = "us1976"):
 def _builtin(h: np.ndarray, m: _Model) -> tuple[np.ndarray, ...]:
     """T, p, rho, a from the layer formulas (US76 eqs. 23, 33a, 33b, 42, 50)."""
     Hb, L, Tb, pb = _BASES[m.name]
+    expo, gmr = _EXPONENTS[m.name]
     H = m.r0 * h / (m.r0 + h)
-    i = np.clip(np.searchsorted(Hb, H, side="right") - 1, 0, Hb.size - 1)
-    Li, Ti, pi, dH = L[i], Tb[i], pb[i], H - Hb[i]
-    TM = Ti + Li * dH
-    gmr = m.g0 * m.M0 / m.R_star
-    iso = Li == 0.0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        p_grad = pi * (Ti / TM) ** (gmr / np.where(iso, 1.0, Li))
-    p = np.where(iso, pi * np.exp(-gmr * dH / Ti), p_grad)
-    rho = p * m.M0 / (m.R_star * TM)
-    a = np.sqrt(m.gamma * m.R_star * TM / m.M0)
+    i = np.searchsorted(Hb, H, side="right") - 1                  # <= Hb.size - 1
+    np.maximum(i, 0, out=i)
+    Ti, pi, dH = Tb[i], pb[i], H - Hb[i]
+    TM = Ti + L[i] * dH
+    iso = _ISO[m.name][i]
+    if iso.any():
+        p = np.where(iso, pi * np.exp(-gmr * dH / Ti), pi * (Ti / TM) ** expo[i])
+    else:
+        p = pi * (Ti / TM) ** expo[i]
+    rho = p * (m.M0 / m.R_star) / TM
+    a = np.sqrt((m.gamma * m.R_star / m.M0) * TM)
     T = TM
-    if m is US1976:
+    if m is US1976 and h.size and h.max() > _US76_Z_M[0]:
         T = TM * np.interp(h, _US76_Z_M, _US76_M_RATIO, left=1.0, right=_US76_M_RATIO[-1])
     return T, p, rho, a
 
@@ -383,9 +397,11 @@ def atmosphere(h, *, model: str = "us1976", backend: str = "auto") -> Atmosphere
     else:
         T, p, rho, a = _builtin(flat, m)
 
+    shape = hh.shape
+
     def out(x):
-        x = np.asarray(x, dtype=float).reshape(hh.shape)
-        if x.ndim == 0:
+        x = x.reshape(shape)
+        if not shape:
             return x[()]
         x.flags.writeable = False
         return x
@@ -410,3 +426,70 @@ def speed_of_sound(h, *, model: str = "us1976", backend: str = "auto"):
     :func:`atmosphere` for the parameters, range and sources.
     """
     return atmosphere(h, model=model, backend=backend).a
+
+
+#: Up to this many altitudes :func:`density_and_speed_of_sound` works in Python floats.
+_SCALAR_MAX = 8
+
+
+def density_and_speed_of_sound(h, *, model: str = "us1976"):
+    """Density [kg/m^3] and speed of sound [m/s] at geometric altitudes, built-in models.
+
+    The same values as ``atmosphere(h, model=model)`` (``rho`` and ``a``; the
+    built-in layer formulas, US76 eqs. 33a, 33b, 42 and 50), without the
+    temperature or the :class:`AtmosphereState`; up to 8 altitudes it works
+    in Python floats (a few microseconds), which may differ from the array
+    path in the last bit.
+
+    Parameters
+    ----------
+    h : array_like, shape (n,)
+        Geometric altitude [m].
+    model : {"us1976", "ardc1959"}, optional
+
+    Returns
+    -------
+    rho, a : ndarray, shape (n,)
+        Density [kg/m^3] and speed of sound [m/s].
+
+    Raises
+    ------
+    phugoid.errors.DataError
+        As :func:`atmosphere` (altitude not finite or out of range, unknown model).
+    """
+    m = _get_model(model)
+    hh = np.asarray(h, dtype=float).reshape(-1)
+    zs = hh.tolist() if hh.size <= _SCALAR_MAX else None
+    if zs is None or not all(m.h_min <= z <= m.h_max for z in zs):    # False for nan as well
+        hh = _check_altitude(hh, m)
+        if zs is None:
+            return _builtin(hh, m)[2:]
+    rho, a = zip(*(_rho_a(z, m) for z in zs))
+    return np.array(rho), np.array(a)
+
+
+def _rho_a(z, m):
+    """(rho, a) at one checked geometric altitude z [m], Python floats (the formulas of :func:`_builtin`)."""
+    Hb, L, Tb, pb, expo = _LISTS[m.name]
+    H = m.r0 * z / (m.r0 + z)
+    i = bisect.bisect_right(Hb, H) - 1
+    if i < 0:
+        i = 0
+    Ti, dH = Tb[i], H - Hb[i]
+    TM = Ti + L[i] * dH
+    p = pb[i] * (math.exp(-_EXPONENTS[m.name][1] * dH / Ti) if L[i] == 0.0 else (Ti / TM) ** expo[i])
+    return p * (m.M0 / m.R_star) / TM, math.sqrt((m.gamma * m.R_star / m.M0) * TM)
+
+
+def density_and_speed_of_sound_one(z: float, *, model: str = "us1976"):
+    """:func:`density_and_speed_of_sound` of one altitude as two floats (rho [kg/m^3], a [m/s]).
+
+    Raises
+    ------
+    phugoid.errors.DataError
+        As :func:`atmosphere`.
+    """
+    m = _get_model(model)
+    if not m.h_min <= z <= m.h_max:                                 # False for nan as well
+        _check_altitude([z], m)
+    return _rho_a(z, m)

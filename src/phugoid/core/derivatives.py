@@ -18,13 +18,71 @@ from __future__ import annotations
 
 import numpy as np
 
+LON_CONTROLS = ("de", "ih", "df", "dT")
+LAT_CONTROLS = ("da", "dr")
+#: per control suffix: the nondimensional keys that make it present, and the dimensional keys it gives
+_LON_CTRL = {s: ((f"CL_{s}", f"CD_{s}", f"Cm_{s}", f"CTx_{s}"), (f"X_{s}", f"Z_{s}", f"M_{s}"))
+             for s in LON_CONTROLS}
+_LAT_CTRL = {s: ((f"CY_{s}", f"Cl_{s}", f"Cn_{s}"), (f"Y_{s}", f"L_{s}", f"N_{s}")) for s in LAT_CONTROLS}
+#: the nondimensional keys :func:`longitudinal` and :func:`lateral` read (controls included)
+LON_READS = ("CD_u", "CTx_u", "CD_alpha", "CD_q", "CL_u", "CL_alpha", "CL_q", "CL_alphadot", "Cm_u", "CmT_u",
+             "Cm_alpha", "CmT_alpha", "Cm_q", "Cm_alphadot") + tuple(k for g, _ in _LON_CTRL.values() for k in g)
+LAT_READS = ("CY_beta", "CY_p", "CY_r", "Cl_beta", "Cl_p", "Cl_r", "Cn_beta", "Cn_p", "Cn_r") + tuple(
+    k for g, _ in _LAT_CTRL.values() for k in g)
+
 
 def _g(d, k):
     return np.asarray(d.get(k, 0.0), dtype=float)
 
 
-LON_CONTROLS = ("de", "ih", "df", "dT")
-LAT_CONTROLS = ("da", "dr")
+_NUMBER_TYPES = frozenset((float, int))
+
+
+class ZeroDefault(dict):
+    """A dict of one condition's derivatives in which an absent key reads as 0.0.
+
+    The ``*_scalar`` functions take and return these: by contract every value is a Python float.
+    """
+
+    __slots__ = ()
+
+    def __missing__(self, key):
+        return 0.0
+
+
+def _is_number(*xs) -> bool:
+    """True when every x is a Python float or int (not a numpy scalar or array)."""
+    return _NUMBER_TYPES.issuperset(map(type, xs))
+
+
+def _present(d, table):
+    """The control suffixes of ``table`` (``_LON_CTRL`` or ``_LAT_CTRL``) with a derivative in ``d``."""
+    return tuple(s for s, (given, _) in table.items() if any(k in d for k in given))
+
+
+def _lon(get, qS, c, V, CL1, CD1, CTx1, Cm1, CmT1, zero, controls, out):
+    """The formulas of :func:`longitudinal` into ``out``, in floats or arrays (``get(key)``: 0 where absent)."""
+    qSc, V2 = qS * c, 2 * V
+    out.update({
+        "Xu": (-qS * (get("CD_u") + 2 * CD1) + qS * (get("CTx_u") + 2 * CTx1)) / V,
+        "Xw": -qS * (get("CD_alpha") - CL1) / V,
+        "Xq": -qSc * get("CD_q") / V2,
+        "Xw_dot": zero,
+        "Zu": -qS * (get("CL_u") + 2 * CL1) / V,
+        "Zw": -qS * (get("CL_alpha") + CD1) / V,
+        "Zq": -qSc * get("CL_q") / V2,
+        "Zw_dot": -qSc * get("CL_alphadot") / (V2 * V),
+        "Mu": qSc * (get("Cm_u") + 2 * Cm1 + get("CmT_u") + 2 * CmT1) / V,
+        "Mw": qSc * (get("Cm_alpha") + get("CmT_alpha")) / V,
+        "Mq": qSc * c * get("Cm_q") / V2,
+        "Mw_dot": qSc * c * get("Cm_alphadot") / (V2 * V),
+    })
+    for s in controls:
+        (CLs, CDs, Cms, CTxs), (X, Z, M) = _LON_CTRL[s]
+        out[X] = qS * (-get(CDs) + get(CTxs))
+        out[Z] = -qS * get(CLs)
+        out[M] = qSc * get(Cms)
+    return out
 
 
 def longitudinal(d, *, qbar, S, c, V, CL1, CD1, CTx1=None, Cm1=0.0, CmT1=0.0):
@@ -46,7 +104,9 @@ def longitudinal(d, *, qbar, S, c, V, CL1, CD1, CTx1=None, Cm1=0.0, CmT1=0.0):
     -------
     dict
         ``Xu, Xw, Xq, Xw_dot, Zu, Zw, Zq, Zw_dot, Mu, Mw, Mq, Mw_dot`` and
-        ``X_s, Z_s, M_s`` for each control suffix ``s`` present, SI absolute.
+        ``X_s, Z_s, M_s`` for each control suffix ``s`` present, SI absolute:
+        arrays, or Python floats when every argument and value of ``d`` is a
+        Python number (one condition: plain float arithmetic, no numpy call).
 
     Notes
     -----
@@ -58,34 +118,63 @@ def longitudinal(d, *, qbar, S, c, V, CL1, CD1, CTx1=None, Cm1=0.0, CmT1=0.0):
     M_alpha = qSc (C_m_alpha + C_mT_alpha),  M_alphadot = qSc^2 C_m_alphadot/(2 U1),
     M_q = qSc^2 C_m_q/(2 U1).
     """
-    qS = np.asarray(qbar, dtype=float) * S
-    V = np.asarray(V, dtype=float)
     if CTx1 is None:
         CTx1 = CD1
-    out = {
-        "Xu": (-qS * (_g(d, "CD_u") + 2 * CD1) + qS * (_g(d, "CTx_u") + 2 * CTx1)) / V,
-        "Xw": -qS * (_g(d, "CD_alpha") - CL1) / V,
-        "Xq": -qS * c * _g(d, "CD_q") / (2 * V),
-        "Xw_dot": np.zeros_like(qS),
-        "Zu": -qS * (_g(d, "CL_u") + 2 * CL1) / V,
-        "Zw": -qS * (_g(d, "CL_alpha") + CD1) / V,
-        "Zq": -qS * c * _g(d, "CL_q") / (2 * V),
-        "Zw_dot": -qS * c * _g(d, "CL_alphadot") / (2 * V * V),
-        "Mu": qS * c * (_g(d, "Cm_u") + 2 * Cm1 + _g(d, "CmT_u") + 2 * CmT1) / V,
-        "Mw": qS * c * (_g(d, "Cm_alpha") + _g(d, "CmT_alpha")) / V,
-        "Mq": qS * c * c * _g(d, "Cm_q") / (2 * V),
-        "Mw_dot": qS * c * c * _g(d, "Cm_alphadot") / (2 * V * V),
-    }
-    for s in LON_CONTROLS:
-        if any(f"{k}_{s}" in d for k in ("CL", "CD", "Cm", "CTx")):
-            out[f"X_{s}"] = qS * (-_g(d, f"CD_{s}") + _g(d, f"CTx_{s}"))
-            out[f"Z_{s}"] = -qS * _g(d, f"CL_{s}")
-            out[f"M_{s}"] = qS * c * _g(d, f"Cm_{s}")
+    controls = _present(d, _LON_CTRL)
+    if _is_number(qbar, S, c, V, CL1, CD1, CTx1, Cm1, CmT1) and _is_number(*d.values()):
+        return _lon(ZeroDefault(d).__getitem__, qbar * S, c, V, CL1, CD1, CTx1, Cm1, CmT1, 0.0, controls, {})
+    qS = np.asarray(qbar, dtype=float) * S
+    return _lon(lambda k: _g(d, k), qS, c, np.asarray(V, dtype=float), CL1, CD1, CTx1, Cm1, CmT1,
+                np.zeros_like(qS), controls, {})
+
+
+def longitudinal_scalar(d: ZeroDefault, *, qbar, S, c, V, CL1, CD1, CTx1, Cm1, CmT1, controls) -> ZeroDefault:
+    """:func:`longitudinal` for one condition in Python floats, without its checks.
+
+    Parameters
+    ----------
+    d : ZeroDefault
+        Nondimensional derivatives (Python floats; absent ones read as 0).
+    qbar [Pa], S [m^2], c [m], V [m/s], CL1, CD1, CTx1, Cm1, CmT1 [-] : float
+    controls : sequence of str
+        The suffixes of ``LON_CONTROLS`` to give ``X_s, Z_s, M_s`` for (those present in ``d``).
+
+    Returns
+    -------
+    ZeroDefault
+        The same keys and values as :func:`longitudinal`.
+    """
+    return _lon(d.__getitem__, qbar * S, c, V, CL1, CD1, CTx1, Cm1, CmT1, 0.0, controls, ZeroDefault())
+
+
+def _lat(get, qS, b, V, controls, out):
+    """The formulas of :func:`lateral` into ``out``, in floats or arrays."""
+    qSb, V2 = qS * b, 2 * V
+    qSbb = qSb * b
+    out.update({
+        "Yv": qS * get("CY_beta") / V,
+        "Yp": qSb * get("CY_p") / V2,
+        "Yr": qSb * get("CY_r") / V2,
+        "Lv": qSb * get("Cl_beta") / V,
+        "Lp": qSbb * get("Cl_p") / V2,
+        "Lr": qSbb * get("Cl_r") / V2,
+        "Nv": qSb * get("Cn_beta") / V,
+        "Np": qSbb * get("Cn_p") / V2,
+        "Nr": qSbb * get("Cn_r") / V2,
+    })
+    for s in controls:
+        (CYs, Cls, Cns), (Y, L, N) = _LAT_CTRL[s]
+        out[Y] = qS * get(CYs)
+        out[L] = qSb * get(Cls)
+        out[N] = qSb * get(Cns)
     return out
 
 
 def lateral(d, *, qbar, S, b, V):
     """Absolute dimensional lateral-directional derivatives (stability axes, SI).
+
+    Returns a dict of arrays, or of Python floats when every argument and value of
+    ``d`` is a Python number.
 
     Notes
     -----
@@ -94,22 +183,13 @@ def lateral(d, *, qbar, S, b, V):
     L_v = qSb C_l_beta/U1, L_p = qSb^2 C_l_p/(2 U1), L_r = qSb^2 C_l_r/(2 U1),
     and N likewise with C_n; controls Y_d = qS C_Y_d, L_d = qSb C_l_d, N_d = qSb C_n_d.
     """
-    qS = np.asarray(qbar, dtype=float) * S
-    V = np.asarray(V, dtype=float)
-    out = {
-        "Yv": qS * _g(d, "CY_beta") / V,
-        "Yp": qS * b * _g(d, "CY_p") / (2 * V),
-        "Yr": qS * b * _g(d, "CY_r") / (2 * V),
-        "Lv": qS * b * _g(d, "Cl_beta") / V,
-        "Lp": qS * b * b * _g(d, "Cl_p") / (2 * V),
-        "Lr": qS * b * b * _g(d, "Cl_r") / (2 * V),
-        "Nv": qS * b * _g(d, "Cn_beta") / V,
-        "Np": qS * b * b * _g(d, "Cn_p") / (2 * V),
-        "Nr": qS * b * b * _g(d, "Cn_r") / (2 * V),
-    }
-    for s in LAT_CONTROLS:
-        if any(f"{k}_{s}" in d for k in ("CY", "Cl", "Cn")):
-            out[f"Y_{s}"] = qS * _g(d, f"CY_{s}")
-            out[f"L_{s}"] = qS * b * _g(d, f"Cl_{s}")
-            out[f"N_{s}"] = qS * b * _g(d, f"Cn_{s}")
-    return out
+    controls = _present(d, _LAT_CTRL)
+    if _is_number(qbar, S, b, V) and _is_number(*d.values()):
+        return _lat(ZeroDefault(d).__getitem__, qbar * S, b, V, controls, {})
+    return _lat(lambda k: _g(d, k), np.asarray(qbar, dtype=float) * S, b, np.asarray(V, dtype=float), controls, {})
+
+
+def lateral_scalar(d: ZeroDefault, *, qbar, S, b, V, controls) -> ZeroDefault:
+    """:func:`lateral` for one condition in Python floats, without its checks (see
+    :func:`longitudinal_scalar`; ``controls`` from ``LAT_CONTROLS``)."""
+    return _lat(d.__getitem__, qbar * S, b, V, controls, ZeroDefault())

@@ -1,15 +1,22 @@
-"""Interpolation on a Mach-altitude table and vectorised trim helpers.
+"""Interpolation on a Mach-altitude table, vectorised trim helpers and level-flight state matrices.
 
 Plain functions on numpy arrays, SI units and radians, used by
 :mod:`phugoid.envelope.sweep` to spread tabulated nondimensional derivatives over a
-flight envelope.
+flight envelope.  :func:`level_longitudinal_matrices` and
+:func:`level_lateral_matrices` take dimensional derivatives (any broadcast
+shape); :func:`level_longitudinal_entries` and :func:`level_lateral_entries`
+go from the nondimensional derivatives straight to the entries of the
+matrices, with the same equations and a few numpy operations per entry (the
+sweep's path; the entries feed the eigenvalue kernels of
+:mod:`phugoid.core.modal` directly, their zeros known).
 """
 from __future__ import annotations
 
 import numpy as np
 
 __all__ = ["axis_weights", "interpolate2", "rotate_inertia", "level_flight_CL", "level_longitudinal_matrices",
-           "level_lateral_matrices", "NODE_RTOL"]
+           "level_lateral_matrices", "level_longitudinal_entries", "level_lateral_entries", "fill_matrices",
+           "NODE_RTOL"]
 
 #: Two node values closer than this (relative) are the same node.
 NODE_RTOL = 1e-9
@@ -46,15 +53,18 @@ def axis_weights(nodes, x, *, extrapolate: str = "hold"):
     """
     nodes = np.asarray(nodes, dtype=float)
     x = np.asarray(x, dtype=float)
-    tol = NODE_RTOL * max(1.0, float(np.max(np.abs(nodes)))) if nodes.size else 0.0
-    if nodes.size == 1:
+    n = nodes.size
+    lo, hi = (float(nodes[0]), float(nodes[-1])) if n else (0.0, 0.0)
+    tol = NODE_RTOL * max(1.0, abs(lo), abs(hi)) if n else 0.0       # increasing: the largest |node| is an end
+    if n == 1:
         i = np.zeros(x.shape, dtype=int)
-        return i, np.zeros(x.shape), np.abs(x - nodes[0]) > tol
-    i = np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, nodes.size - 2)
-    t = (x - nodes[i]) / (nodes[i + 1] - nodes[i])
-    outside = (x < nodes[0] - tol) | (x > nodes[-1] + tol)
+        return i, np.zeros(x.shape), np.abs(x - lo) > tol
+    i = nodes[1:-1].searchsorted(x, side="right")                   # segment: 0 <= i <= n - 2
+    left = nodes[i]
+    t = (x - left) / (nodes[i + 1] - left)
+    outside = (x < lo - tol) | (x > hi + tol)
     if extrapolate == "hold":
-        t = np.clip(t, 0.0, 1.0)
+        t = np.minimum(np.maximum(t, 0.0), 1.0)
     return i, t, outside
 
 
@@ -219,3 +229,129 @@ def level_lateral_matrices(d, *, mass, Ix, Iz, Ixz, U0, g, theta0=0.0):
     A[..., 3, 1] = 1.0
     A[..., 3, 2] = np.tan(th)
     return A
+
+
+def level_longitudinal_entries(cf, *, qS, V, c, CL1, CD1, Cm1, CmT1, mass, Iy, g):
+    """Entries of the longitudinal state matrices of level flight, straight from the nondimensional derivatives.
+
+    The equations of :func:`phugoid.core.derivatives.longitudinal` (with
+    C_Tx1 = C_D1) followed by :func:`level_longitudinal_matrices` (theta0 = 0),
+    entry by entry, each derivative absent from ``cf`` skipped (taken as 0).
+
+    Parameters
+    ----------
+    cf : mapping
+        Nondimensional derivatives (``CD_u``, ``CTx_u``, ``CD_alpha``,
+        ``CD_q``, ``CL_u``, ``CL_alpha``, ``CL_q``, ``CL_alphadot``, ``Cm_u``,
+        ``CmT_u``, ``Cm_alpha``, ``CmT_alpha``, ``Cm_q``, ``Cm_alphadot``;
+        per rad, rates per c/2V), arrays of shape (n,) or floats.
+    qS : ndarray, shape (n,), or float
+        Dynamic pressure times wing area [N].
+    V : ndarray, shape (n,), or float
+        Airspeed U0 [m/s].
+    c : float
+        Mean aerodynamic chord [m].
+    CL1, CD1, Cm1, CmT1 : ndarray or float
+        Trim coefficients [-].
+    mass [kg], Iy [kg m^2], g [m/s^2] : ndarray or float
+        (all arguments may be Python floats, then the arithmetic is in floats)
+
+    Returns
+    -------
+    list of 16
+        Entry (i, j) of the matrices, states (u, w, q, theta) [SI], at
+        position 4 i + j: ``None`` where the equations give 0 in every
+        matrix, else a float or an array (the layout of
+        :func:`phugoid.core.modal.poly.sparse_entries`; :func:`fill_matrices`
+        writes them into a stack).
+
+    Notes
+    -----
+    Roskam Part I Table 5.1 and Etkin & Reid eq. 4.9,18, as the two functions
+    named above (``tests/test_speed_sweep.py`` checks the equality).
+    """
+    get = cf.get
+    k = qS / V                                             # qS/U1 [N s/m]
+    kc = k * c                                             # qS c/U1
+    inv_m = 1.0 / mass
+    Zu = -k * (get("CL_u", 0.0) + 2.0 * CL1)
+    Zw = -k * (get("CL_alpha", 0.0) + CD1)
+    Zq = -0.5 * kc * get("CL_q") if "CL_q" in cf else 0.0
+    den = mass - (-0.5 * kc * get("CL_alphadot") / V) if "CL_alphadot" in cf else mass
+    inv_den = 1.0 / den
+    w0, w1, w2 = Zu * inv_den, Zw * inv_den, (Zq + mass * V) * inv_den
+    a00 = k * (get("CTx_u", 0.0) - get("CD_u", 0.0)) * inv_m if ("CD_u" in cf or "CTx_u" in cf) else None
+    a01 = -k * (get("CD_alpha", 0.0) - CL1) * inv_m
+    a02 = -0.5 * kc * get("CD_q") * inv_m if "CD_q" in cf else None
+    cmu = get("Cm_u", 0.0) + get("CmT_u", 0.0) + 2.0 * (Cm1 + CmT1)
+    Mu = kc * cmu
+    Mw = kc * (get("Cm_alpha", 0.0) + get("CmT_alpha", 0.0))
+    Mq = 0.5 * kc * c * get("Cm_q") if "Cm_q" in cf else 0.0
+    inv_I = 1.0 / Iy
+    if "Cm_alphadot" in cf:
+        Mwd = 0.5 * kc * c * get("Cm_alphadot") / V
+        Mu, Mw, Mq = Mu + Mwd * w0, Mw + Mwd * w1, Mq + Mwd * w2
+    return [a00, a01, a02, -g,
+            w0, w1, w2, None,
+            Mu * inv_I, Mw * inv_I, Mq * inv_I, None,
+            None, None, 1.0, None]
+
+
+def level_lateral_entries(cf, *, qS, V, b, mass, Ix, Iz, Ixz, g):
+    """Entries of the lateral state matrices of level flight, straight from the nondimensional derivatives.
+
+    The equations of :func:`phugoid.core.derivatives.lateral` followed by
+    :func:`level_lateral_matrices` (theta0 = 0), entry by entry, each
+    derivative absent from ``cf`` skipped (taken as 0).
+
+    Parameters
+    ----------
+    cf : mapping
+        ``CY_beta``, ``CY_p``, ``CY_r``, ``Cl_beta``, ``Cl_p``, ``Cl_r``,
+        ``Cn_beta``, ``Cn_p``, ``Cn_r`` (per rad, rates per b/2V), arrays of
+        shape (n,) or floats.
+    qS [N], V [m/s] : ndarray, shape (n,), or float
+    b : float
+        Wing span [m].
+    mass [kg], Ix, Iz, Ixz [kg m^2] (stability axes), g [m/s^2] : ndarray or float
+
+    Returns
+    -------
+    list of 16
+        Entry (i, j), states (v, p, r, phi) [SI], at position 4 i + j, as for
+        :func:`level_longitudinal_entries`.
+
+    Notes
+    -----
+    Roskam Part I Table 5.3 and Etkin & Reid eq. 4.9,19, as the two functions
+    named above (``tests/test_speed_sweep.py`` checks the equality).
+    """
+    get = cf.get
+    k = qS / V
+    kb = k * b
+    inv_m = 1.0 / mass
+    a00 = k * get("CY_beta") * inv_m if "CY_beta" in cf else None
+    a01 = 0.5 * kb * get("CY_p") * inv_m if "CY_p" in cf else None
+    a02 = (0.5 * kb * get("CY_r", 0.0) - mass * V) * inv_m
+    inv_D = 1.0 / (Ix * Iz - Ixz * Ixz)
+    p1, p2 = Iz * inv_D, Ixz * inv_D                       # p_dot = (Iz L + Ixz N)/D
+    r1, r2 = Ixz * inv_D, Ix * inv_D                       # r_dot = (Ixz L + Ix N)/D
+    rows_p, rows_r = [], []
+    for cl, cn, f in (("Cl_beta", "Cn_beta", kb), ("Cl_p", "Cn_p", 0.5 * kb * b), ("Cl_r", "Cn_r", 0.5 * kb * b)):
+        L = f * get(cl, 0.0)
+        N = f * get(cn, 0.0)
+        rows_p.append(p1 * L + p2 * N)
+        rows_r.append(r1 * L + r2 * N)
+    return [a00, a01, a02, g,
+            rows_p[0], rows_p[1], rows_p[2], None,
+            rows_r[0], rows_r[1], rows_r[2], None,
+            None, 1.0, None, None]
+
+
+def fill_matrices(ents, out):
+    """Write entries (:func:`level_longitudinal_entries` layout) into a zeroed stack ``out`` (n, 4, 4)."""
+    flat = out.reshape(out.shape[0], 16)
+    for k, e in enumerate(ents):
+        if e is not None:
+            flat[:, k] = e
+    return out

@@ -1,9 +1,11 @@
 """Assemble linear state-space matrices from dimensional derivatives.
 
 Everything broadcasts over leading array dimensions (one per flight
-condition), so a whole envelope is built in one call.  The equations are
-written with a mass matrix, E x_dot = A0 x + B0 u, and solved exactly, so the
-w_dot (alpha_dot) and I_xz terms are kept without approximation.
+condition), so a whole envelope is built in one call; the ``*_scalar`` twins
+evaluate the same rows in Python floats for one condition (no numpy call per
+entry).  The equations are written with a mass matrix, E x_dot = A0 x + B0 u,
+and E (block-triangular) is eliminated exactly in closed form, so the w_dot
+(alpha_dot) and I_xz terms are kept without approximation.
 
 Notes
 -----
@@ -27,14 +29,85 @@ In stability axes U0 = V, W0 = 0 and theta0 = gamma0.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from phugoid.core.derivatives import ZeroDefault
 
-def _stack(rows):
-    """Build an array (..., n, n) from a nested list of broadcastable arrays."""
-    arrs = [[np.asarray(x, dtype=float) for x in row] for row in rows]
-    shape = np.broadcast_shapes(*(a.shape for row in arrs for a in row))
-    return np.stack([np.stack([np.broadcast_to(a, shape) for a in row], axis=-1) for row in arrs], axis=-2)
+LON_KEYS = ("Xu", "Xw", "Xq", "Xw_dot", "Zu", "Zw", "Zq", "Zw_dot", "Mu", "Mw", "Mq", "Mw_dot")
+LAT_KEYS = ("Yv", "Yp", "Yr", "Lv", "Lp", "Lr", "Nv", "Np", "Nr")
+
+
+def _lon_rows(get, m, Iy, U0, W0, cth, sth, g, controls):
+    """A (4 x 4) and B (4 x len(controls)) as flat row-major lists, the mass matrix eliminated in closed form.
+
+    Every argument is a Python float or an array (the arithmetic broadcasts); ``get(key)`` returns a
+    derivative (0 where absent); ``cth``, ``sth`` are cos and sin of theta0.
+
+    Notes
+    -----
+    E is block-triangular: (m - Z_wdot) w_dot = (the w row of A0), then
+    u_dot = ((u row) + X_wdot w_dot)/m and q_dot = ((q row) + M_wdot w_dot)/I_y, theta_dot = q
+    (Etkin & Reid eq. 4.9,18 solved exactly for the rates).
+    """
+    den = m - get("Zw_dot")
+    xwd, mwd = get("Xw_dot"), get("Mw_dot")
+    mg = m * g
+    w0, w1, w2, w3 = get("Zu") / den, get("Zw") / den, (get("Zq") + m * U0) / den, -mg * sth / den
+    A = [(get("Xu") + xwd * w0) / m, (get("Xw") + xwd * w1) / m, (get("Xq") - m * W0 + xwd * w2) / m,
+         (-mg * cth + xwd * w3) / m,
+         w0, w1, w2, w3,
+         (get("Mu") + mwd * w0) / Iy, (get("Mw") + mwd * w1) / Iy, (get("Mq") + mwd * w2) / Iy, (0.0 + mwd * w3) / Iy,
+         0.0, 0.0, 1.0, 0.0]
+    bx, bw, bq = [], [], []
+    for s in controls:
+        x = get("Z_" + s) / den
+        bx.append((get("X_" + s) + xwd * x) / m)
+        bw.append(x)
+        bq.append((get("M_" + s) + mwd * x) / Iy)
+    return A, bx + bw + bq + [0.0] * len(controls)
+
+
+def _lat_rows(get, m, Ix, Iz, Ixz, U0, W0, cth, tth, g, controls):
+    """A (5 x 5) and B (5 x len(controls)) as flat row-major lists, the mass matrix eliminated in closed form.
+
+    Notes
+    -----
+    Etkin & Reid eq. 4.9,19: [[I_x, -I_xz], [-I_xz, I_z]] (p_dot, r_dot) = (L, N), so
+    p_dot = (I_z L + I_xz N)/D and r_dot = (I_xz L + I_x N)/D with D = I_x I_z - I_xz^2;
+    v_dot = (Y row)/m; phi_dot = p + tan(theta0) r; psi_dot = r/cos(theta0).
+    """
+    D = Ix * Iz - Ixz * Ixz
+    Lv, Lp, Lr = get("Lv"), get("Lp"), get("Lr")
+    Nv, Np, Nr = get("Nv"), get("Np"), get("Nr")
+    A = [get("Yv") / m, (get("Yp") + m * W0) / m, (get("Yr") - m * U0) / m, m * g * cth / m, 0.0,
+         (Iz * Lv + Ixz * Nv) / D, (Iz * Lp + Ixz * Np) / D, (Iz * Lr + Ixz * Nr) / D, 0.0, 0.0,
+         (Ixz * Lv + Ix * Nv) / D, (Ixz * Lp + Ix * Np) / D, (Ixz * Lr + Ix * Nr) / D, 0.0, 0.0,
+         0.0, 1.0, tth, 0.0, 0.0,
+         0.0, 0.0, 1.0 / cth, 0.0, 0.0]
+    bv, bp, br = [], [], []
+    for s in controls:
+        Ls, Ns = get("L_" + s), get("N_" + s)
+        bv.append(get("Y_" + s) / m)
+        bp.append((Iz * Ls + Ixz * Ns) / D)
+        br.append((Ixz * Ls + Ix * Ns) / D)
+    return A, bv + bp + br + [0.0] * (2 * len(controls))
+
+
+def _assemble(flat, n, m, shape):
+    """An array ``shape + (n, m)`` from a flat row-major list of n m broadcastable entries."""
+    out = np.empty(shape + (n * m,))
+    for k, x in enumerate(flat):
+        out[..., k] = x
+    return out.reshape(shape + (n, m))
+
+
+def _singular_check(*pivots):
+    """Raise LinAlgError as ``np.linalg.solve`` does when a pivot of the mass matrix is exactly 0."""
+    for p in pivots:
+        if np.any(np.asarray(p) == 0):
+            raise np.linalg.LinAlgError("Singular matrix")
 
 
 def longitudinal_matrices(d, *, mass, Iy, U0, W0, theta0, g, controls=()):
@@ -47,51 +120,71 @@ def longitudinal_matrices(d, *, mass, Iy, U0, W0, theta0, g, controls=()):
     mass [kg], Iy [kg m^2], U0, W0 [m/s], theta0 [rad], g [m/s^2] : array_like
     controls : sequence of str
         Control suffixes (``"de"``, ``"dT"`` ...) whose columns make up B.
+
+    Notes
+    -----
+    The mass matrix is eliminated in closed form (:func:`_lon_rows`); a zero pivot (m, I_y or
+    m - Z_wdot) raises ``numpy.linalg.LinAlgError`` as a general solve would.
+    :func:`longitudinal_matrices_scalar` evaluates the same rows in Python floats.
     """
-    z = np.zeros_like(np.asarray(mass, dtype=float))
-    one = z + 1.0
     get = lambda k: np.asarray(d.get(k, 0.0), dtype=float)  # noqa: E731
-    E = _stack([[mass, -get("Xw_dot"), z, z],
-                [z, mass - get("Zw_dot"), z, z],
-                [z, -get("Mw_dot"), Iy, z],
-                [z, z, z, one]])
-    A0 = _stack([[get("Xu"), get("Xw"), get("Xq") - mass * W0, -mass * g * np.cos(theta0)],
-                 [get("Zu"), get("Zw"), get("Zq") + mass * U0, -mass * g * np.sin(theta0)],
-                 [get("Mu"), get("Mw"), get("Mq"), z],
-                 [z, z, one, z]])
-    A = np.linalg.solve(E, A0)
-    if controls:
-        B0 = np.stack([np.stack(np.broadcast_arrays(get(f"X_{s}"), get(f"Z_{s}"), get(f"M_{s}"), z), axis=-1)
-                       for s in controls], axis=-1)
-        B = np.linalg.solve(E, B0)
-    else:
-        B = np.zeros(A.shape[:-1] + (0,))
-    return A, B
+    m, Iy, U0, W0, th, g = (np.asarray(x, dtype=float) for x in (mass, Iy, U0, W0, theta0, g))
+    controls = tuple(controls)
+    _singular_check(m, Iy, m - get("Zw_dot"))
+    keys = LON_KEYS + tuple(f"{f}_{s}" for s in controls for f in ("X", "Z", "M"))
+    shape = np.broadcast_shapes(m.shape, Iy.shape, U0.shape, W0.shape, th.shape, g.shape,
+                                *(np.shape(d[k]) for k in keys if k in d))
+    A, B = _lon_rows(get, m, Iy, U0, W0, np.cos(th), np.sin(th), g, controls)
+    return _assemble(A, 4, 4, shape), _assemble(B, 4, len(controls), shape)
 
 
 def lateral_matrices(d, *, mass, Ix, Iz, Ixz, U0, W0, theta0, g, controls=()):
-    """A (..., 5, 5) and B (..., 5, m) for states (v, p, r, phi, psi) [SI, rad]."""
-    z = np.zeros_like(np.asarray(mass, dtype=float))
-    one = z + 1.0
+    """A (..., 5, 5) and B (..., 5, m) for states (v, p, r, phi, psi) [SI, rad].
+
+    Parameters
+    ----------
+    d : mapping
+        Absolute dimensional derivatives (``Yv`` [N s/m] ... ``N_dr`` [N m/rad]).
+    mass [kg], Ix, Iz, Ixz [kg m^2] (the axes of ``d``), U0, W0 [m/s], theta0 [rad],
+    g [m/s^2] : array_like
+    controls : sequence of str
+        Control suffixes (``"da"``, ``"dr"``) whose columns make up B.
+
+    Notes
+    -----
+    Closed-form elimination of the mass matrix (:func:`_lat_rows`); a zero pivot (m or
+    I_x I_z - I_xz^2) raises ``numpy.linalg.LinAlgError``.
+    """
     get = lambda k: np.asarray(d.get(k, 0.0), dtype=float)  # noqa: E731
-    E = _stack([[mass, z, z, z, z],
-                [z, Ix, -np.asarray(Ixz), z, z],
-                [z, -np.asarray(Ixz), Iz, z, z],
-                [z, z, z, one, z],
-                [z, z, z, z, one]])
-    A0 = _stack([[get("Yv"), get("Yp") + mass * W0, get("Yr") - mass * U0, mass * g * np.cos(theta0), z],
-                 [get("Lv"), get("Lp"), get("Lr"), z, z],
-                 [get("Nv"), get("Np"), get("Nr"), z, z],
-                 [z, one, np.tan(theta0) + z, z, z],
-                 [z, z, 1.0 / np.cos(theta0) + z, z, z]])
-    A = np.linalg.solve(E, A0)
-    if controls:
-        B0 = np.stack([np.stack(np.broadcast_arrays(get(f"Y_{s}"), get(f"L_{s}"), get(f"N_{s}"), z, z), axis=-1)
-                       for s in controls], axis=-1)
-        B = np.linalg.solve(E, B0)
-    else:
-        B = np.zeros(A.shape[:-1] + (0,))
-    return A, B
+    m, Ix, Iz, Ixz, U0, W0, th, g = (np.asarray(x, dtype=float) for x in (mass, Ix, Iz, Ixz, U0, W0, theta0, g))
+    controls = tuple(controls)
+    _singular_check(m, Ix * Iz - Ixz * Ixz)
+    keys = LAT_KEYS + tuple(f"{f}_{s}" for s in controls for f in ("Y", "L", "N"))
+    shape = np.broadcast_shapes(m.shape, Ix.shape, Iz.shape, Ixz.shape, U0.shape, W0.shape, th.shape, g.shape,
+                                *(np.shape(d[k]) for k in keys if k in d))
+    A, B = _lat_rows(get, m, Ix, Iz, Ixz, U0, W0, np.cos(th), np.tan(th), g, controls)
+    return _assemble(A, 5, 5, shape), _assemble(B, 5, len(controls), shape)
+
+
+def longitudinal_matrices_scalar(d, *, mass, Iy, U0, W0, theta0, g, controls=()):
+    """One condition's A (4 x 4) and B (4 x m) as flat row-major lists of Python floats (u, w, q, theta).
+
+    The same equations and arguments as :func:`longitudinal_matrices`, every argument and value of
+    ``d`` a Python float; about fifty float operations instead of a numpy call per entry.  A zero
+    pivot raises ``ZeroDivisionError``.
+    """
+    get = (d if type(d) is ZeroDefault else ZeroDefault(d)).__getitem__
+    return _lon_rows(get, mass, Iy, U0, W0, math.cos(theta0), math.sin(theta0), g, tuple(controls))
+
+
+def lateral_matrices_scalar(d, *, mass, Ix, Iz, Ixz, U0, W0, theta0, g, controls=()):
+    """One condition's A (5 x 5) and B (5 x m) as flat row-major lists of Python floats (v, p, r, phi, psi).
+
+    The same equations and arguments as :func:`lateral_matrices`, in Python floats.  A zero pivot
+    raises ``ZeroDivisionError``.
+    """
+    get = (d if type(d) is ZeroDefault else ZeroDefault(d)).__getitem__
+    return _lat_rows(get, mass, Ix, Iz, Ixz, U0, W0, math.cos(theta0), math.tan(theta0), g, tuple(controls))
 
 
 def body_to_stability_lon(alpha0):

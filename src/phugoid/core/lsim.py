@@ -8,54 +8,45 @@ The continuous system is discretised exactly for a piecewise-constant input
     y[k]   = C x[k] + D u[k]
 
 which is what :func:`scipy.signal.lsim` computes with ``interp=False``.
+Outputs may also be integrals ``z_dot = Ci x + Di u`` (an altitude from the
+flight-path angle): they are added to the augmented matrix, whose exponential
+gives their exact step ``z[k+1] = z[k] + Ri x[k] + Si u[k]``.
 
-Backends for the recursion:
+Backends (``backend=``, see :mod:`phugoid.core.lsim_backends`):
 
 ``"numba"``
-    A compiled loop (numba is optional, imported only when this backend is
-    used; the compiled code is cached on disk, ``cache=True``, or kept in
-    memory for the process where no cache directory is writable).
+    One compiled call does the discretisation, the response, the outputs and
+    the checks (:mod:`phugoid.core.lsim_kernels`); numba is optional (``pip
+    install 'phugoid[fast]'``), imported on the first call, and the compiled
+    code is cached on disk (``cache=True``; in memory for the process where
+    no cache directory is writable).  Long stretches of constant input are
+    filled by doubling, the rest stepped.
 ``"numpy"``
-    Pure numpy: the samples are grouped in blocks; inside a block the
-    response is one block-Toeplitz matrix product, and only the block
-    initial states are stepped in Python (about 100 steps for 12001 samples).
-    Exact for any matrix (no eigen-decomposition), 1-10 ms for 12001
-    samples (the upper end when numpy's and scipy's OpenBLAS thread pools
-    spin against each other on a small machine), and it imports neither
-    numba nor scipy.signal.
+    Array operations (:mod:`phugoid.core.lsim_numpy`): superposed step
+    responses for inputs with a few changes, else a doubling scan; it imports
+    neither numba nor scipy.
 ``"auto"``
-    numba when it is installed and the job is large (more than
-    :data:`NUMBA_MIN_WORK` multiply-adds: a batch of about ten 12001-step
-    runs of a 4-state model) or when the compiled kernel is already loaded
-    in this process, else numpy.  A single run in a fresh process (one CLI
-    call) therefore never pays numba's import, compile (about 0.4 s the
-    first time) or cache-load (about 0.2 s) cost.
+    numba when it is installed, else numpy.  The first call in a process
+    then pays numba's import and the load of the cached kernel (about
+    0.3-0.5 s; a compile of a few seconds the very first time for a new
+    number of states and inputs).  A model with more than
+    :data:`~phugoid.core.lsim_kernels.MAX_TUPLE_STATES` states (with the
+    integrated outputs) runs numpy.
+
+:func:`zoh_response` reports the backend that ran.
 """
 from __future__ import annotations
 
-import sys
-
 import numpy as np
-import scipy.linalg
 
+from phugoid.core.lsim_backends import (BACKENDS, NO_OUTPUTS, numba_available, output_spec, resolve_backend,
+                                        run_prepared, simulate_one)
+from phugoid.core.lsim_helpers import expm_numpy
 from phugoid.errors import DataError
 
-__all__ = ["zoh_discretize", "zoh_simulate", "lsim_zoh", "uniform_step",
-           "numba_available", "NUMBA_MIN_WORK"]
-
-#: Multiply-adds above which ``backend="auto"`` uses numba (when installed).
-NUMBA_MIN_WORK = 2_000_000
-
-_KERNEL = None
-
-
-def numba_available() -> bool:
-    """True when numba can be imported (without importing it if not yet loaded)."""
-    if "numba" in sys.modules:
-        return True
-    import importlib.util
-
-    return importlib.util.find_spec("numba") is not None
+__all__ = ["zoh_discretize", "zoh_simulate", "lsim_zoh", "zoh_response", "uniform_step", "step_of",
+           "numba_available", "resolve_backend", "run_prepared", "simulate_one", "output_spec", "NO_OUTPUTS",
+           "BACKENDS"]
 
 
 def uniform_step(t) -> float:
@@ -64,7 +55,8 @@ def uniform_step(t) -> float:
     Parameters
     ----------
     t : array_like
-        Sample times [s], at least two, equally spaced to 1e-9 relative.
+        Sample times [s], at least two, equally spaced to 1e-9 relative
+        (of the larger of the step and the last time).
 
     Raises
     ------
@@ -72,13 +64,35 @@ def uniform_step(t) -> float:
         If ``t`` is not uniformly spaced and increasing.
     """
     t = np.asarray(t, dtype=float)
+    dt = step_of(t)
+    d = t[1:] - t[:-1]
+    tol = 1e-9 * max(dt, abs(float(t[-1])))
+    if not (float(d.max()) - dt <= tol and dt - float(d.min()) <= tol):
+        raise DataError("t must be increasing with a constant step (zero-order hold needs a uniform grid)")
+    return dt
+
+
+def step_of(t: np.ndarray) -> float:
+    """The step ``(t[-1] - t[0]) / (N - 1)`` of a time vector [s], checked positive.
+
+    Parameters
+    ----------
+    t : ndarray, shape (N,)
+        Sample times [s], ``N >= 2``.  Only the ends are read: the uniformity
+        of the step is checked by :func:`uniform_step`, or by the backends of
+        :func:`zoh_response` as they run.
+
+    Raises
+    ------
+    DataError
+        ``t`` is not 1-D with at least two times, or the step is not positive and finite.
+    """
     if t.ndim != 1 or t.size < 2:
         raise DataError(f"t must be a 1-D array of at least 2 times [s], got shape {t.shape}")
-    d = np.diff(t)
-    dt = (t[-1] - t[0]) / (t.size - 1)
-    if not (np.isfinite(dt) and dt > 0) or np.max(np.abs(d - dt)) > 1e-9 * max(dt, abs(t[-1])):
+    dt = (float(t[-1]) - float(t[0])) / (t.size - 1)
+    if not (dt > 0 and dt < float("inf")):
         raise DataError("t must be increasing with a constant step (zero-order hold needs a uniform grid)")
-    return float(dt)
+    return dt
 
 
 def zoh_discretize(A, B, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -105,7 +119,8 @@ def zoh_discretize(A, B, dt: float) -> tuple[np.ndarray, np.ndarray]:
     Van Loan's augmented-matrix form, Franklin, Powell & Workman, *Digital
     Control of Dynamic Systems*, 3rd ed., sec. 4.3.3: the exponential of
     ``[[A, B], [0, 0]] dt`` is ``[[Ad, Bd], [0, I]]``.  The same formula as
-    :func:`scipy.signal.cont2discrete` with ``method="zoh"``.
+    :func:`scipy.signal.cont2discrete` with ``method="zoh"``; the exponential
+    by scaled Taylor series (:func:`phugoid.core.lsim_helpers.expm_numpy`).
     """
     A = np.asarray(A, dtype=float)
     n = A.shape[0]
@@ -117,129 +132,116 @@ def zoh_discretize(A, B, dt: float) -> tuple[np.ndarray, np.ndarray]:
     M = np.zeros((n + m, n + m))
     M[:n, :n] = A * dt
     M[:n, n:] = B * dt
-    E = scipy.linalg.expm(M)
+    E = expm_numpy(M)
     return E[:n, :n].copy(), E[:n, n:].copy()
 
 
 # ---------------------------------------------------------------------------
-# recursion backends
+# the engine
 # ---------------------------------------------------------------------------
 
-def _kernel_py(Ad, Bd, U, X0, X):  # pragma: no cover - compiled by numba
-    """x[b, k+1] = Ad x[b, k] + Bd u[b, k] for every batch member b."""
-    nb = U.shape[0]
-    N = U.shape[1]
-    m = U.shape[2]
-    n = Ad.shape[0]
-    for b in range(nb):
-        for i in range(n):
-            X[b, 0, i] = X0[b, i]
-        for k in range(N - 1):
-            for i in range(n):
-                acc = 0.0
-                for j in range(n):
-                    acc += Ad[i, j] * X[b, k, j]
-                for j in range(m):
-                    acc += Bd[i, j] * U[b, k, j]
-                X[b, k + 1, i] = acc
 
-
-def _numba_kernel():
-    global _KERNEL
-    if _KERNEL is None:
+def _matrix(a, shape, what):
+    """``a`` as a C-contiguous float64 array of ``shape`` (a new array when it must be converted)."""
+    a = np.ascontiguousarray(a, dtype=float)
+    if a.shape != shape:
         try:
-            import numba
-        except ImportError as exc:  # pragma: no cover - depends on install
-            raise DataError("backend 'numba' needs numba: pip install 'phugoid[fast]'") from exc
-        try:
-            _KERNEL = numba.njit(cache=True, nogil=True)(_kernel_py)
-        except RuntimeError:
-            # no writable cache directory ("no locator available"): compile in memory
-            _KERNEL = numba.njit(nogil=True)(_kernel_py)
-    return _KERNEL
+            a = a.reshape(shape)
+        except ValueError:
+            raise DataError(f"{what} must have shape {shape}, got {a.shape}") from None
+    return a
 
 
-def _apply(X, M):
-    """``X @ M.T`` over the last axis, for a small ``M``, without BLAS.
+def _initial(x0, nb, n):
+    if x0 is None:
+        return np.zeros((nb, n))
+    X0 = np.asarray(x0, dtype=float)
+    if X0.shape == (n,):
+        X0 = np.broadcast_to(X0, (nb, n))
+    if X0.shape != (nb, n):
+        raise DataError(f"x0 must have shape ({n},) or ({nb}, {n}), got {np.shape(x0)}")
+    return np.ascontiguousarray(X0)
 
-    numpy's threaded BLAS on tall, thin products is no faster here and its
-    spinning threads slow the next scipy call on a 2-core machine.
+
+def zoh_response(A, B, u, t, x0=None, *, cols=None, C=None, D=None, Ci=None, Di=None, iof=None,
+                 backend: str = "auto"):
+    """States and outputs of ``x_dot = A x + B u`` on a uniform grid, and the backend that ran.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        State matrix [1/s].
+    B : array_like, shape (n, m_all)
+        Input matrix.
+    u : array_like, shape (N, m_all) or (nb, N, m_all)
+        Input samples, held over each step [input units].
+    t : array_like, shape (N,)
+        Uniform sample times [s].
+    x0 : array_like, shape (n,) or (nb, n), optional
+        Initial state; zero by default.
+    cols : sequence of int, optional
+        The inputs that act: columns of ``u``, ``B``, ``D`` and ``Di``; the
+        other columns are not read (inputs known to be zero).  All by default.
+    C, D : array_like, shape (p, n), (p, m_all), optional
+        Output rows ``y = C x + D u``; no outputs by default.
+    Ci, Di : array_like, shape (n_int, n), (n_int, m_all), optional
+        Integrated quantities ``z_dot = Ci x + Di u``, ``z(0) = 0``.
+    iof : sequence of int, shape (p,), optional
+        For each output, the integrated quantity added to it (or -1).
+    backend : {"auto", "numba", "numpy"}
+
+    Returns
+    -------
+    X : ndarray, shape (N, n) or (nb, N, n)
+        States at the sample times (new arrays, owned by the caller).
+    Y : ndarray, shape (N, p) or (nb, N, p)
+        Outputs.
+    backend : str
+        ``"numba"`` or ``"numpy"``: the backend that ran.
+    finite : bool
+        False when the response overflows (some entry of ``X`` or ``Y`` is
+        not finite; the caller names the variable).
+
+    Raises
+    ------
+    DataError
+        Bad shapes, a non-uniform ``t``, non-finite inputs.
     """
-    M = np.asarray(M)
-    if M.shape[1] == 0:
-        return np.zeros(X.shape[:-1] + (M.shape[0],))
-    out = X[..., 0:1] * M[:, 0]
-    for j in range(1, M.shape[1]):
-        out = out + X[..., j:j + 1] * M[:, j]
-    return out
-
-
-def _outputs(X, U, C, D):
-    if C is None and D is None:
-        return X
-    Y = X if C is None else _apply(X, C)
-    if D is not None and np.any(D):
-        Y = Y + _apply(U, D)
-    return Y
-
-
-def _run_numba(Ad, Bd, U, X0):
-    nb, N, _ = U.shape
-    X = np.empty((nb, N, Ad.shape[0]))
-    _numba_kernel()(Ad, Bd, U, X0, X)
-    return X
-
-
-def _run_blocked(Ad, Bd, U, X0):
-    """Pure-numpy recursion in blocks of ``L`` samples (no Python loop per sample).
-
-    Within a block the response is a block-Toeplitz product of the inputs with
-    the Markov parameters ``Ad^i Bd`` plus the free response ``Ad^k s_b`` of
-    the block's initial state ``s_b``; the block initial states follow from
-    ``s_{b+1} = Ad^L s_b + sum_j Ad^(L-1-j) Bd u_b[j]``, one small step per
-    block.  Exact for any ``Ad`` (no eigen-decomposition), O(N L) work.
-    """
-    nb, N, m = U.shape
-    n = Ad.shape[0]
-    L = int(min(N, 128 if nb < 8 else 48))
-    L = max(L, 1)
-    nblk = -(-N // L)
-    Up = np.zeros((nb, nblk * L, m))
-    Up[:, :N] = U
-    Ub = Up.reshape(nb, nblk, L * m)
-    P = np.empty((L + 1, n, n))                    # P[k] = Ad^k
-    P[0] = np.eye(n)
-    for k in range(1, L + 1):
-        P[k] = Ad @ P[k - 1]
-    H = P[:L] @ Bd                                 # H[i] = Ad^i Bd, (L, n, m)
-    T = np.zeros((L, n, L, m))                     # T[k, :, j, :] = H[k-1-j], j < k
-    for k in range(1, L):
-        T[k, :, :k, :] = np.transpose(H[k - 1::-1], (1, 0, 2))
-    T = T.reshape(L * n, L * m)
-    Gm = np.transpose(H[::-1], (1, 0, 2)).reshape(n, L * m)   # [H_{L-1} ... H_0]
-    Pf = np.transpose(P[:L], (2, 0, 1)).reshape(n, L * n)     # s @ Pf -> (Ad^k s)_k
-    if nb < 8:
-        # one run: numpy's C loops, not BLAS -- numpy's and scipy's OpenBLAS
-        # thread pools spin against each other when calls alternate on a
-        # small machine (10x slower); a batch is worth BLAS's threads
-        X = np.einsum("bkj,ij->bki", Ub, T)        # forced response within each block
-        G = np.einsum("bkj,ij->bki", Ub, Gm)       # (nb, nblk, n)
-    else:
-        X = Ub @ T.T
-        G = Ub @ Gm.T
-    S = np.empty((nb, nblk, n))
-    s_b = np.array(X0, dtype=float)
-    ALT = P[L].T
-    for b in range(nblk):
-        S[:, b] = s_b
-        s_b = s_b @ ALT + G[:, b]
-    X += np.einsum("bki,ij->bkj", S, Pf) if nb < 8 else S @ Pf
-    X = X.reshape(nb, nblk * L, n)
-    return X if nblk * L == N else np.ascontiguousarray(X[:, :N])
+    t = np.ascontiguousarray(t, dtype=float)
+    dt = step_of(t)
+    N = t.size
+    A = np.array(A, dtype=float)
+    n = A.shape[0] if A.ndim == 2 else -1
+    if A.shape != (n, n):
+        raise DataError(f"A must be square, got shape {A.shape}")
+    U = np.asarray(u, dtype=float)
+    single = U.ndim <= 2
+    U3 = U.reshape(1, -1, 1) if U.ndim == 1 else (U[None] if single else U)
+    if U3.ndim != 3 or U3.shape[1] != N:
+        raise DataError(f"u must have {N} samples (one per time), got shape {np.shape(u)}")
+    U3 = np.ascontiguousarray(U3)
+    nb, _, m_all = U3.shape
+    cols = np.arange(m_all, dtype=np.int64) if cols is None else np.array(cols, dtype=np.int64).reshape(-1)
+    if cols.size and not (0 <= cols.min() and cols.max() < m_all):
+        raise DataError(f"cols must index the {m_all} columns of u, got {cols.tolist()}")
+    B = _matrix(B, (n, m_all), "B")
+    Ci = np.zeros((0, n)) if Ci is None else _matrix(Ci, (np.size(Ci) // max(n, 1), n), "Ci")
+    n_int = Ci.shape[0]
+    Di = np.zeros((n_int, m_all)) if Di is None else _matrix(Di, (n_int, m_all), "Di")
+    C = np.zeros((0, n)) if C is None else _matrix(C, (np.size(C) // max(n, 1), n), "C")
+    p = C.shape[0]
+    D = np.zeros((p, m_all)) if D is None else _matrix(D, (p, m_all), "D")
+    iof = np.full(p, -1, dtype=np.int64) if iof is None else np.array(iof, dtype=np.int64).reshape(p)
+    if iof.size and iof.max() >= n_int:
+        raise DataError(f"iof must name one of the {n_int} integrated outputs or -1, got {iof.tolist()}")
+    X0 = _initial(x0, nb, n)
+    X, Y, used, finite = run_prepared(A, B, output_spec(C, D, Ci, Di, iof), n_int, True, cols, U3, X0, t, dt,
+                                      backend)
+    return (X[0], Y[0], used, finite) if single else (X, Y, used, finite)
 
 
 # ---------------------------------------------------------------------------
-# public API
+# the matrix-level API
 # ---------------------------------------------------------------------------
 
 def zoh_simulate(Ad, Bd, u, x0=None, *, C=None, D=None, backend: str = "auto") -> np.ndarray:
@@ -269,9 +271,9 @@ def zoh_simulate(Ad, Bd, u, x0=None, *, C=None, D=None, backend: str = "auto") -
     ndarray, shape (N, p) or (nb, N, p)
         Outputs at every sample; ``y[0] = C x0 + D u[0]``.
     """
-    Ad = np.ascontiguousarray(Ad, dtype=float)
+    Ad = np.asarray(Ad, dtype=float)
     n = Ad.shape[0]
-    Bd = np.ascontiguousarray(np.asarray(Bd, dtype=float).reshape(n, -1))
+    Bd = np.asarray(Bd, dtype=float).reshape(n, -1)
     m = Bd.shape[1]
     U = np.asarray(u, dtype=float)
     if U.ndim == 1:
@@ -279,43 +281,25 @@ def zoh_simulate(Ad, Bd, u, x0=None, *, C=None, D=None, backend: str = "auto") -
             raise DataError(f"u must have shape (N, {m}) for a model with {m} inputs, got {U.shape}")
         U = U[:, None]
     single = U.ndim == 2
-    if single:
-        U = U[None]
-    if U.ndim != 3 or U.shape[2] != m:
+    U3 = U[None] if single else U
+    if U3.ndim != 3 or U3.shape[2] != m:
         raise DataError(f"u must have shape (N, {m}) or (batch, N, {m}), got {np.shape(u)}")
-    if not np.all(np.isfinite(U)):
-        raise DataError("u must be finite (no NaN or inf)")
-    nb, N, _ = U.shape
+    nb, N, _ = U3.shape
     if N < 1:
         raise DataError("u must have at least one sample")
-    if x0 is None:
-        X0 = np.zeros((nb, n))
+    U3 = np.ascontiguousarray(U3)
+    X0 = _initial(x0, nb, n)
+    if C is None and D is None:
+        Cm = np.zeros((0, n))
     else:
-        X0 = np.asarray(x0, dtype=float)
-        if X0.shape == (n,):
-            X0 = np.broadcast_to(X0, (nb, n))
-        if X0.shape != (nb, n):
-            raise DataError(f"x0 must have shape ({n},) or ({nb}, {n}), got {np.shape(x0)}")
-    X0 = np.ascontiguousarray(X0)
-    if C is not None:
-        C = np.asarray(C, dtype=float).reshape(-1, n)
-    p = n if C is None else C.shape[0]
-    if D is not None:
-        D = np.asarray(D, dtype=float).reshape(p, m)
-    U = np.ascontiguousarray(U)
-
-    if backend == "auto":
-        work = nb * N * n * (n + m)
-        big = work > NUMBA_MIN_WORK and numba_available()
-        backend = "numba" if (big or _KERNEL is not None) else "numpy"
-    if backend == "numba":
-        X = _run_numba(Ad, Bd, U, X0)
-    elif backend == "numpy":
-        X = _run_blocked(Ad, Bd, U, X0)
-    else:
-        raise DataError(f"backend must be 'auto', 'numba' or 'numpy', got {backend!r}")
-    Y = _outputs(X, U, C, D)
-    return Y[0] if single else Y
+        Cm = np.eye(n) if C is None else _matrix(C, (np.size(C) // max(n, 1), n), "C")
+    p = Cm.shape[0]
+    Dm = np.zeros((p, m)) if D is None else _matrix(D, (p, m), "D")
+    spec = output_spec(Cm, Dm, np.zeros((0, n)), np.zeros((0, m)), np.full(p, -1))
+    X, Y, _, _ = run_prepared(np.array(Ad), np.array(Bd), spec, 0, False, np.arange(m, dtype=np.int64), U3, X0,
+                              np.zeros(0), 1.0, backend)
+    out = X if p == 0 else Y
+    return out[0] if single else out
 
 
 def lsim_zoh(A, B, u, t, x0=None, *, C=None, D=None, backend: str = "auto") -> np.ndarray:
@@ -348,11 +332,20 @@ def lsim_zoh(A, B, u, t, x0=None, *, C=None, D=None, backend: str = "auto") -> n
     Equal, to rounding, to ``scipy.signal.lsim((A, B, C, D), u, t, X0=x0,
     interp=False)``.
     """
-    dt = uniform_step(t)
-    N = np.asarray(t).size
+    t = np.asarray(t, dtype=float)
+    N = t.size
     U = np.asarray(u, dtype=float)
     n_u = U.shape[1] if U.ndim == 3 else (U.shape[0] if U.ndim in (1, 2) else -1)
     if n_u != N:
         raise DataError(f"u must have {N} samples (one per time), got shape {U.shape}")
-    Ad, Bd = zoh_discretize(A, B, dt)
-    return zoh_simulate(Ad, Bd, U, x0, C=C, D=D, backend=backend)
+    A = np.asarray(A, dtype=float)
+    n = A.shape[0]
+    m = np.asarray(B).size // max(n, 1)
+    if U.ndim == 1:
+        U = U[:, None]
+    if U.shape[-1] != m:
+        raise DataError(f"u must have shape (N, {m}) or (batch, N, {m}), got {np.shape(u)}")
+    if C is None and D is not None:
+        C = np.eye(n)
+    X, Y, _, _ = zoh_response(A, B, U, t, x0, C=C, D=D, backend=backend)
+    return X if C is None else Y

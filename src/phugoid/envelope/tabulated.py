@@ -25,10 +25,17 @@ Where the nondimensional derivatives come from
 ``method="auto"``
     ``"hold"`` when ``condition`` is given, else ``"interpolate"`` when the
     conditions form a grid, else an error asking for a condition.
+
+The table depends only on the aircraft and the choice of conditions, so it is
+built once per :class:`~phugoid.aircraft.Aircraft` object and choice (kept
+beside the object, dropped with it; aircraft objects are frozen), and its
+arrays are read-only.
 """
 from __future__ import annotations
 
+import functools
 import math
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -81,6 +88,25 @@ class TableData:
     axes: tuple
     notes: tuple = ()
 
+    @functools.cached_property
+    def _derived(self) -> dict:
+        """A store, kept on this object, of layouts that depend only on this table (e.g. the sweep's
+        split of the values into constants and interpolated arrays, per set of axes).  Not a field."""
+        return {}
+
+
+#: id(aircraft) -> {choice of conditions: TableData}; an entry goes when its aircraft is collected.
+_TABLES: dict = {}
+
+
+def _tables_of(aircraft) -> dict:
+    key = id(aircraft)
+    store = _TABLES.get(key)
+    if store is None:
+        store = _TABLES[key] = {}
+        weakref.finalize(aircraft, _TABLES.pop, key, None)
+    return store
+
 
 def _group(values, rtol=1e-6):
     """Sorted distinct values (within rtol) and the node index of each input value."""
@@ -123,6 +149,12 @@ def table_data(aircraft: Aircraft, *, method: str = "auto", condition: str | Non
     conditions : sequence of str, optional
         Conditions to interpolate between (default: all of them).
 
+    Returns
+    -------
+    TableData
+        Built once per aircraft object and choice of conditions (see the
+        module docstring); read-only.
+
     Raises
     ------
     ModelError
@@ -132,6 +164,15 @@ def table_data(aircraft: Aircraft, *, method: str = "auto", condition: str | Non
     """
     if method not in METHODS:
         raise DataError(f"unknown sweep method {method!r}; expected one of {', '.join(METHODS)}")
+    key = (method, condition, None if conditions is None else tuple(conditions))
+    store = _tables_of(aircraft)
+    data = store.get(key)
+    if data is None:
+        data = store[key] = _table_data(aircraft, method, condition, conditions)
+    return data
+
+
+def _table_data(aircraft: Aircraft, method: str, condition, conditions) -> TableData:
     src = aircraft.path or aircraft.name
     if method == "auto":
         method = "hold" if condition is not None else "interpolate"
@@ -193,6 +234,10 @@ def table_data(aircraft: Aircraft, *, method: str = "auto", condition: str | Non
     if "longitudinal" in axes and not np.all(np.isfinite(values["_CD"])):
         raise ModelError(f"{src}: a condition has no trim drag coefficient CD")
     order = sorted(grid, key=lambda ij: ij)
+    for v in values.values():
+        v.flags.writeable = False
+    mach_nodes.flags.writeable = False
+    alt_nodes.flags.writeable = False
     return TableData(method=method, conditions=tuple(grid[ij].name for ij in order),
                      mach_nodes=mach_nodes, altitude_nodes=alt_nodes, keys=tuple(keys),
                      values=values, axes=axes, notes=tuple(notes))

@@ -3,6 +3,8 @@
 * :mod:`~phugoid.linear.model`: :class:`LinearModel` (x_dot = A x + B u with names and units);
 * :mod:`~phugoid.linear.forms`: the textbook forms from an aircraft's data (:mod:`phugoid.core.linear`,
   :mod:`phugoid.core.derivatives`); :mod:`~phugoid.linear.conditions`: conditions with inputs varied;
+* :mod:`~phugoid.linear.single`: one condition's model in Python floats, the fast path of ``forms``
+  (:mod:`phugoid.core.linear` ``*_scalar``, :mod:`phugoid.core.derivatives`);
 * :mod:`~phugoid.linear.modes`: eigenvalues and the named modes (:mod:`phugoid.core.eigen`);
 * :mod:`~phugoid.linear.approx`: second-order and lateral approximations (:mod:`phugoid.core.approx`);
 * :mod:`~phugoid.linear.transfer`, :mod:`~phugoid.linear.steady`: transfer functions, characteristic

@@ -1,6 +1,8 @@
 """Linear models of an aircraft at a flight condition, in the textbook forms.
 
 The equations are in :mod:`phugoid.core.linear` (mass-matrix form) and :mod:`phugoid.core.derivatives` (nondimensional to dimensional).
+One condition's model is built from them in Python floats by :mod:`phugoid.linear.single` whenever its
+data allow (plain numbers, stability axes); otherwise, and for every error, by the general path here.
 
 ``longitudinal_model`` and ``lateral_model`` return :class:`LinearModel`
 objects; every form is an exact linear change of coordinates of the same
@@ -16,8 +18,9 @@ from phugoid.aircraft import Aircraft, FlightCondition, names_the_aircraft
 from phugoid.core import derivatives as CD
 from phugoid.core import linear as CL
 from phugoid.errors import ModelError
-from phugoid.io.schema import CONTROLS
+from phugoid.linear import single
 from phugoid.linear.model import LinearModel
+from phugoid.linear.single import MAX_ENTRY
 
 LON_FORMS = ("napolitano", "stability", "body", "hybrid", "sixth", "matrix")
 LAT_FORMS = ("beta", "v", "fifth", "matrix")
@@ -37,25 +40,13 @@ _FORM_STATES = {
 }
 
 
+_FORM_UNITS = {f: tuple(_UNITS[s] for s in st) for f, st in _FORM_STATES.items()}
+
+
 def _resolve(aircraft: Aircraft, condition) -> FlightCondition:
     if isinstance(condition, FlightCondition):
         return condition
     return aircraft.condition(condition)
-
-
-def _controls(cond: FlightCondition, axis: str):
-    d = cond.derivatives
-    out = []
-    for s, (name, ax) in CONTROLS.items():
-        if ax != axis:
-            continue
-        if cond.form == "nondimensional":
-            keys = [f"{c}_{s}" for c in (("CL", "CD", "Cm", "CTx") if ax == "longitudinal" else ("CY", "Cl", "Cn"))]
-        else:
-            keys = [f"{f}_{s}" for f in (("X", "Z", "M") if ax == "longitudinal" else ("Y", "L", "N"))]
-        if any(k in d for k in keys):
-            out.append((s, name))
-    return out
 
 
 @names_the_aircraft
@@ -94,8 +85,7 @@ def _need_axis(aircraft, cond, axis):
 def _canonical_lon(aircraft, cond):
     """Stability-axis (u, w, q, theta) A, B and input names for forms a and b."""
     d = dimensional_derivatives(aircraft, cond)
-    ctrl = _controls(cond, "longitudinal")
-    suffixes = [s for s, _ in ctrl]
+    suffixes, names, _ = single.inputs(cond, "longitudinal")
     V, a0, g0 = cond.V, cond.alpha0, cond.gamma0
     if cond.derivative_axes == "body":
         Ix, Iy, Iz, Ixz = cond.body_inertias()
@@ -107,14 +97,13 @@ def _canonical_lon(aircraft, cond):
         Ix, Iy, Iz, Ixz = cond.stability_inertias()
         A, B = CL.longitudinal_matrices(d, mass=cond.mass, Iy=Iy, U0=V, W0=0.0, theta0=g0, g=cond.g,
                                         controls=suffixes)
-    return A, B, [n for _, n in ctrl]
+    return A, B, list(names)
 
 
 def _canonical_lat(aircraft, cond):
     """Stability-axis (v, p, r, phi, psi) A, B and input names for forms a and b."""
     d = dimensional_derivatives(aircraft, cond)
-    ctrl = _controls(cond, "lateral")
-    suffixes = [s for s, _ in ctrl]
+    suffixes, names, _ = single.inputs(cond, "lateral")
     V, a0, g0 = cond.V, cond.alpha0, cond.gamma0
     if cond.derivative_axes == "body":
         Ix, Iy, Iz, Ixz = cond.body_inertias()
@@ -126,7 +115,7 @@ def _canonical_lat(aircraft, cond):
         Ix, Iy, Iz, Ixz = cond.stability_inertias()
         A, B = CL.lateral_matrices(d, mass=cond.mass, Ix=Ix, Iz=Iz, Ixz=Ixz, U0=V, W0=0.0, theta0=g0,
                                    g=cond.g, controls=suffixes)
-    return A, B, [n for _, n in ctrl]
+    return A, B, list(names)
 
 
 def _lon_rows(states, V0):
@@ -180,10 +169,6 @@ def _matrix_canonical_lon(cond, target):
         raise ModelError(f"condition '{cond.name}': states {', '.join(m.states)} do not span (u, w, q, theta)")
     Ti = np.linalg.inv(T)
     return Ti @ m.A @ T, Ti @ m.B, list(m.inputs), V0
-
-
-#: entries of a state matrix beyond this magnitude make its eigenvalues meaningless [SI]
-MAX_ENTRY = 1e150
 
 
 def _suspects(aircraft: Aircraft, cond: FlightCondition) -> list[str]:
@@ -261,6 +246,9 @@ def longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "napol
     V sin(gamma0) theta, h_dot = u sin(gamma0) - w cos(gamma0) + V cos(gamma0) theta.
     """
     cond = _resolve(aircraft, condition)
+    model = single.longitudinal(aircraft, cond, form, _FORM_STATES.get(form), _FORM_UNITS.get(form))
+    if model is not None:  # one condition in Python floats (phugoid.linear.single); else the general path
+        return model
     if form not in LON_FORMS:
         raise ModelError(f"unknown longitudinal form '{form}'; expected one of {', '.join(LON_FORMS)}")
     _need_axis(aircraft, cond, "longitudinal")
@@ -274,8 +262,12 @@ def longitudinal_model(aircraft: Aircraft, condition=None, *, form: str = "napol
         A, B, inputs, Vw = _matrix_canonical_lon(cond, _FORM_STATES[form])
         input_units = m.input_units
     else:
-        A, B, inputs = _guarded(_canonical_lon, aircraft, cond, "longitudinal")
-        input_units = tuple("-" if i == "throttle" else "rad" for i in inputs)
+        suffixes, inputs, input_units = single.inputs(cond, "longitudinal")
+        fast = single.longitudinal_flat(aircraft, cond, suffixes) if form != "matrix" else None
+        if fast is None:
+            A, B = _guarded(_canonical_lon, aircraft, cond, "longitudinal")[:2]
+        else:  # the stability-axis matrices in Python floats; the form's coordinates below
+            A, B = np.array(fast[0]).reshape(4, 4), np.array(fast[1]).reshape(4, len(inputs))
         if form == "matrix":
             raise ModelError(f"condition '{cond.name}' gives derivatives, not a state matrix: form 'matrix' "
                              f"is for [matrix] data; use one of {', '.join(f for f in LON_FORMS if f != 'matrix')}")
@@ -320,6 +312,9 @@ def lateral_model(aircraft: Aircraft, condition=None, *, form: str = "beta") -> 
     alpha0 (see :meth:`FlightCondition.stability_inertias`).
     """
     cond = _resolve(aircraft, condition)
+    model = single.lateral(aircraft, cond, form, _FORM_STATES.get(form), _FORM_UNITS.get(form))
+    if model is not None:  # one condition in Python floats (phugoid.linear.single); else the general path
+        return model
     if form not in LAT_FORMS:
         raise ModelError(f"unknown lateral form '{form}'; expected one of {', '.join(LAT_FORMS)}")
     _need_axis(aircraft, cond, "lateral")
@@ -347,8 +342,8 @@ def lateral_model(aircraft: Aircraft, condition=None, *, form: str = "beta") -> 
         inputs, input_units = list(m.inputs), m.input_units
     else:
         V0c = V0
-        A, B, inputs = _guarded(_canonical_lat, aircraft, cond, "lateral")
-        input_units = tuple("rad" for _ in inputs)
+        _, inputs, input_units = single.inputs(cond, "lateral")
+        A, B = _guarded(_canonical_lat, aircraft, cond, "lateral")[:2]
         if form == "matrix":
             raise ModelError(f"condition '{cond.name}' gives derivatives, not a state matrix: form 'matrix' "
                              f"is for [matrix] data; use one of {', '.join(f for f in LAT_FORMS if f != 'matrix')}")

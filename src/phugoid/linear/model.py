@@ -1,14 +1,27 @@
 """The :class:`LinearModel` domain object: x_dot = A x + B u, with names and units."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from phugoid.errors import ModelError
 
+_NAN = float("nan")
+_new = object.__new__
 
-@dataclass(frozen=True)
+
+def _finite(A, B) -> bool:
+    """Every entry of A and B finite.  Small matrices (a flight-dynamics model) in one Python-float
+    sum, finite when every entry is (a non-finite sum, also that of finite entries that overflows,
+    leaves it to the exact test), without numpy's floating-point warnings."""
+    if A.size + B.size <= 256 and math.isfinite(sum(A.ravel().tolist()) + sum(B.ravel().tolist())):
+        return True
+    return bool(np.all(np.isfinite(A)) and np.all(np.isfinite(B)))
+
+
+@dataclass(frozen=True, init=False)
 class LinearModel:
     """A linear time-invariant model ``x_dot = A x + B u`` in SI units and radians.
 
@@ -58,30 +71,49 @@ class LinearModel:
     name: str = ""
     rho: float = float("nan")
 
-    def __post_init__(self):
-        A = np.asarray(self.A, dtype=float)
-        n = A.shape[0] if A.ndim == 2 else -1
-        if A.ndim != 2 or A.shape[1] != n:
+    def __init__(self, A, B, states, state_units, inputs=(), input_units=(), axes="longitudinal", form="matrix",
+                 V0=_NAN, g=9.80665, name="", rho=_NAN):
+        # the dataclass's own __init__ (fields in this order, same defaults) with the checks of a
+        # __post_init__, the fields set in one step (the model of one condition is built in microseconds)
+        A = np.asarray(A, dtype=float)
+        shape = A.shape
+        n = shape[0] if len(shape) == 2 else -1
+        if len(shape) != 2 or shape[1] != n:
             raise ModelError(f"A must be square, got shape {A.shape}")
-        B = np.asarray(self.B, dtype=float)
+        B = np.asarray(B, dtype=float)
         if B.size == 0:
             B = np.zeros((n, 0))
-        if B.ndim != 2 or B.shape[0] != n:
+        bshape = B.shape
+        if len(bshape) != 2 or bshape[0] != n:
             raise ModelError(f"B must have {n} rows, got shape {B.shape}")
-        if len(self.states) != n or len(self.state_units) != n:
-            raise ModelError(f"need {n} state names and units, got {len(self.states)} and {len(self.state_units)}")
-        if len(self.inputs) != B.shape[1] or len(self.input_units) != B.shape[1]:
-            raise ModelError(f"need {B.shape[1]} input names and units, got {len(self.inputs)} and {len(self.input_units)}")
-        if not (np.all(np.isfinite(A)) and np.all(np.isfinite(B))):
+        m = bshape[1]
+        if len(states) != n or len(state_units) != n:
+            raise ModelError(f"need {n} state names and units, got {len(states)} and {len(state_units)}")
+        if len(inputs) != m or len(input_units) != m:
+            raise ModelError(f"need {m} input names and units, got {len(inputs)} and {len(input_units)}")
+        if not _finite(A, B):
             raise ModelError("A and B must be finite (no NaN or inf)")
         A.setflags(write=False)
         B.setflags(write=False)
-        object.__setattr__(self, "A", A)
-        object.__setattr__(self, "B", B)
-        object.__setattr__(self, "states", tuple(self.states))
-        object.__setattr__(self, "state_units", tuple(self.state_units))
-        object.__setattr__(self, "inputs", tuple(self.inputs))
-        object.__setattr__(self, "input_units", tuple(self.input_units))
+        self.__dict__.update(
+            A=A, B=B, states=states if type(states) is tuple else tuple(states),
+            state_units=state_units if type(state_units) is tuple else tuple(state_units),
+            inputs=inputs if type(inputs) is tuple else tuple(inputs),
+            input_units=input_units if type(input_units) is tuple else tuple(input_units),
+            axes=axes, form=form, V0=V0, g=g, name=name, rho=rho)
+
+    @classmethod
+    def _trusted(cls, A, B, states, state_units, inputs, input_units, axes, form, V0, g, name, rho):
+        """The model ``LinearModel(A, B, ...)`` builds, without repeating its checks: for a builder
+        (:mod:`phugoid.linear.single`) that made A (n, n) and B (n, m) float64 arrays itself, checked
+        every entry finite and passes tuples of n and m names.  ``tests/test_speed_single.py`` checks
+        the two equal."""
+        A.setflags(write=False)
+        B.setflags(write=False)
+        self = _new(cls)
+        self.__dict__.update(A=A, B=B, states=states, state_units=state_units, inputs=inputs,
+                             input_units=input_units, axes=axes, form=form, V0=V0, g=g, name=name, rho=rho)
+        return self
 
     @property
     def n_states(self) -> int:

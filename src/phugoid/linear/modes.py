@@ -7,6 +7,10 @@ factors that name the control-surface modes in :mod:`phugoid.core.controls_free`
 or pair.  Identification never assumes the textbook pattern: a longitudinal
 pair that splits into two real roots, or a dutch roll that does, is reported
 as ``aperiodic`` with a note, never forced into a name.
+
+One LAPACK call per model (:func:`phugoid.core.eigen.eig_lists`); the naming and the metrics then
+work on Python complex numbers (no numpy call per mode), so one model's table takes tens of
+microseconds.
 """
 from __future__ import annotations
 
@@ -178,44 +182,91 @@ class ModeTable:
 
 
 # ---------------------------------------------------------------------------
+_new = object.__new__
+_set = object.__setattr__
+
+
+def _argmax_abs(vec) -> int:
+    """Index of the largest |component| (the first of equals, as ``np.argmax``)."""
+    mags = [abs(x) for x in vec]
+    return mags.index(max(mags))
+
+
+def _ref_indices(states, refs):
+    """Indices in ``states`` of the reference-state candidates ``refs`` present (worked out once per
+    pair of name tuples: it depends on the names alone)."""
+    key = (states, refs)
+    idx = _REF_INDICES.get(key)
+    if idx is None:
+        idx = _REF_INDICES[key] = tuple(states.index(r) for r in refs if r in states)
+    return idx
+
+
+_REF_INDICES: dict = {}
+
+
 def _make_mode(name, lams, vec, states, ref_candidates, note="", roll_slip=None, roll_slip_e=None):
-    lams = tuple(complex(l) for l in lams)
+    """A Mode from its eigenvalue(s) (the pair, positive imaginary part first, or the real root) and
+    right eigenvector (a sequence or array of n components).
+
+    The eigenvector is scaled so that its reference component (the first of ``ref_candidates``
+    present and not negligible, else the largest) is 1; the metrics are
+    :func:`phugoid.core.eigen.scalar_metrics` (``None`` where not finite or not defined).
+    """
+    vec = vec.tolist() if isinstance(vec, np.ndarray) else list(vec)
+    return _mode(name, tuple(map(complex, lams)), [complex(x) for x in vec], tuple(states), tuple(ref_candidates),
+                 note, roll_slip, roll_slip_e)
+
+
+def _mode(name, lams, vec, states, refs, note="", roll_slip=None, roll_slip_e=None):
+    """:func:`_make_mode` for a tuple of complex ``lams``, a list of complex ``vec`` and tuples of names.
+
+    Notes
+    -----
+    Built as ``Mode(**fields)`` would build it (a frozen dataclass without ``__post_init__``), its
+    field dict set directly (``tests/test_speed_single.py`` checks the two equal).
+    """
     lam = lams[0]
-    vec = np.asarray(vec, dtype=complex)
-    ref = None
-    for r in ref_candidates:
-        if r in states and abs(vec[states.index(r)]) > 1e-12 * np.max(np.abs(vec)):
-            ref = states.index(r)
+    thresh = 1e-12 * max(map(abs, vec))
+    for i in _ref_indices(states, refs):
+        p = vec[i]
+        if abs(p) > thresh:
             break
-    if ref is None:
-        ref = int(np.argmax(np.abs(vec)))
-    vec = vec / vec[ref]
+    else:
+        p = vec[_argmax_abs(vec)]
+    wn, zeta, period_, t_half, t_double, c_half, tau = E.scalar_metrics(lam)
+    isfinite = math.isfinite
     osc = len(lams) == 2
-    def f(x):
-        x = float(x)
-        return x if math.isfinite(x) else None
-    return Mode(name=name, eigenvalues=lams,
-                wn=f(E.natural_frequency(lam)) if osc else None,
-                zeta=f(E.damping_ratio(lam)) if osc else None,
-                wd=abs(lam.imag) if osc else None,
-                period_s=f(E.period(lam)) if osc else None,
-                t_half_s=f(E.time_to_half(lam)), t_double_s=f(E.time_to_double(lam)),
-                cycles_to_half=f(E.cycles_to_half(lam)) if osc else None,
-                tau_s=None if osc else f(E.time_constant(lam)),
-                states=tuple(states), eigenvector=tuple(vec), roll_slip_ratio=roll_slip,
-                roll_slip_ratio_equivalent=roll_slip_e, note=note)
+    mode = _new(Mode)
+    _set(mode, "__dict__", {
+        "name": name, "eigenvalues": lams,
+        "wn": wn if osc and isfinite(wn) else None,
+        "zeta": zeta if osc and isfinite(zeta) else None,
+        "wd": abs(lam.imag) if osc else None,
+        "period_s": period_ if osc and isfinite(period_) else None,
+        "t_half_s": t_half if isfinite(t_half) else None,
+        "t_double_s": t_double if isfinite(t_double) else None,
+        "cycles_to_half": c_half if osc and isfinite(c_half) else None,
+        "tau_s": None if osc or not isfinite(tau) else tau,
+        "states": states, "eigenvector": tuple([x / p for x in vec]), "roll_slip_ratio": roll_slip,
+        "roll_slip_ratio_equivalent": roll_slip_e, "note": note})
+    return mode
 
 
-def _split(vals, vecs):
-    """Pairs (positive-imaginary representative, vector) and reals (value, vector)."""
+def _split(vals, vecs, scale=None):
+    """Pairs (positive-imaginary representative, vector) and reals (value, vector), from lists of
+    eigenvalues (complex) and eigenvectors (lists of complex); ``scale``: max(1, max |vals|) if known."""
     pairs, reals = [], []
-    scale = max(1.0, float(np.max(np.abs(vals)))) if len(vals) else 1.0
-    for lam, v in zip(vals, vecs.T):
-        if abs(lam.imag) > OSCILLATORY_TOL * scale:
+    if scale is None:
+        scale = max(1.0, max(map(abs, vals), default=0.0))
+    tol = OSCILLATORY_TOL * scale
+    for lam, v in zip(vals, vecs):
+        if abs(lam.imag) > tol:
             if lam.imag > 0:
                 pairs.append((lam, v))
-        else:
-            reals.append((complex(lam.real, 0.0), v.real.astype(complex) if np.allclose(v.imag, 0) else v))
+        else:  # a real root: its vector real too when every imaginary part is round-off (np.allclose's 1e-8)
+            real_vec = all(abs(x.imag) <= 1e-8 for x in v)
+            reals.append((complex(lam.real, 0.0), [complex(x.real, 0.0) for x in v] if real_vec else v))
     return pairs, reals
 
 
@@ -245,9 +296,11 @@ def _speed_ratio(model, v):
 
 
 def _neutral_name(model, v):
-    i = int(np.argmax(np.abs(v)))
-    s = model.states[i]
+    s = model.states[_argmax_abs(v)]
     return {"x": "range", "h": "altitude", "psi": "heading"}.get(s, "neutral")
+
+
+_SURFACE_STATE_NAMES = frozenset(x for st, sd, _ in SURFACE_STATES.values() for x in (st, sd))
 
 
 def find_modes(model: LinearModel) -> ModeTable:
@@ -266,36 +319,54 @@ def find_modes(model: LinearModel) -> ModeTable:
     Models with free control surfaces (:mod:`phugoid.linear.controls_free`) first set
     aside the surface modes (``elevator``, ``rudder``, ``aileron``) by
     participation factor; the airframe modes are then named as above.
+
+    One LAPACK call (:func:`phugoid.core.eigen.eig`, the eigenvalues and vectors of
+    :func:`numpy.linalg.eig`); the naming and the metrics work on Python complex numbers.
     """
-    raw, vecs = np.linalg.eig(model.A)
+    raw, vecs, w, v = E.eig_lists(model.A)  # vecs[i]: the eigenvector of raw[i]
     states = model.states
-    scale = max(1.0, float(np.max(np.abs(raw)))) if len(raw) else 1.0
+    mags = [abs(l) for l in raw]
+    scale = max(1.0, max(mags, default=0.0))
     # a root within round-off of zero (NEUTRAL_TOL relative to the largest) is zero: a matrix's
     # heading root of 5.7e-17 1/s is neutral, not a divergence with T2 = 1.2e16 s
-    vals = np.where(np.abs(raw) < NEUTRAL_TOL * scale, 0.0, raw)
-    neutral_idx = [i for i, l in enumerate(vals) if l == 0
-                   and states[int(np.argmax(np.abs(vecs[:, i])))] in ("x", "h", "psi")]
-    modes = []
-    for i in neutral_idx:
-        modes.append(_make_mode(_neutral_name(model, vecs[:, i]), [complex(vals[i].real, 0)], vecs[:, i], states, ()))
-    # free control surfaces: their modes are named by phugoid.linear.controls_free
-    surf, surf_idx = surface_modes(model, vals, vecs, exclude=neutral_idx)
-    modes += surf
-    keep = [i for i in range(len(vals)) if i not in neutral_idx and i not in surf_idx]
-    pairs, reals = _split(vals[keep], vecs[:, keep])
+    tol = NEUTRAL_TOL * scale
+    vals, modes, named = raw, [], set()
+    if min(mags, default=tol) < tol:
+        vals = [0j if x < tol else l for l, x in zip(raw, mags)]
+        neutral = [i for i, l in enumerate(vals) if l == 0 and states[_argmax_abs(vecs[i])] in ("x", "h", "psi")]
+        modes = [_make_mode(_neutral_name(model, vecs[i]), [complex(vals[i].real, 0)], vecs[i], states, ())
+                 for i in neutral]
+        named = set(neutral)
+    if not _SURFACE_STATE_NAMES.isdisjoint(states):
+        # free control surfaces: their modes are named by phugoid.linear.controls_free, on the arrays
+        # numpy.linalg.eig returns (real when every root is)
+        if not w.imag.any():
+            w, v = w.real, v.real
+        surf, surf_idx = surface_modes(model, np.where(np.abs(w) < tol, 0.0, w), v, exclude=sorted(named))
+        modes += surf
+        named |= surf_idx
+    if named:
+        keep = [i for i in range(len(raw)) if i not in named]
+        pairs, reals = _split([vals[i] for i in keep], [vecs[i] for i in keep])
+    else:
+        pairs, reals = _split(vals, vecs, scale)
     if model.axes == "longitudinal":
         modes += _name_longitudinal(model, pairs, reals)
     else:
         modes += _name_lateral(model, pairs, reals)
-    order = {"short_period": 0, "phugoid": 1, "dutch_roll": 0, "roll": 1, "spiral": 2}
-    modes.sort(key=lambda m: (order.get(m.name, 5), -abs(m.eigenvalue)))
-    return ModeTable(model=model, eigenvalues=tuple(complex(v) for v in raw), modes=tuple(modes))
+    order = _ORDER
+    modes.sort(key=lambda m: (order.get(m.name, 5), -abs(m.eigenvalues[0])))
+    table = _new(ModeTable)  # as ModeTable(model=..., eigenvalues=..., modes=...) builds it
+    _set(table, "__dict__", {"model": model, "eigenvalues": tuple(raw), "modes": tuple(modes)})
+    return table
+
+
+_ORDER = {"short_period": 0, "phugoid": 1, "dutch_roll": 0, "roll": 1, "spiral": 2}
 
 
 def _pair_mode(name, pair, states, refs, note="", roll_slip=(None, None)):
     lam, v = pair
-    return _make_mode(name, [lam, lam.conjugate()], v, states, refs, note=note, roll_slip=roll_slip[0],
-                      roll_slip_e=roll_slip[1])
+    return _mode(name, (lam, lam.conjugate()), v, states, refs, note, roll_slip[0], roll_slip[1])
 
 
 SP_REFS = ("alpha", "w", "q")
@@ -305,8 +376,8 @@ PH_REFS = ("u", "V", "theta", "gamma")
 def _name_longitudinal(model, pairs, reals):
     states = model.states
     out = []
-    pairs = sorted(pairs, key=lambda p: -abs(p[0]))
     if len(pairs) >= 2:
+        pairs = sorted(pairs, key=lambda p: -abs(p[0]))
         out.append(_pair_mode("short_period", pairs[0], states, SP_REFS))
         out.append(_pair_mode("phugoid", pairs[-1], states, PH_REFS))
         for p in pairs[1:-1]:
@@ -325,8 +396,7 @@ def _name_longitudinal(model, pairs, reals):
         split = "short_period and phugoid"
     for lam, v in reals:
         note = f"real root: the {split} pair has split into real roots" if split and len(reals) >= 2 else "real root"
-        out.append(_make_mode("aperiodic", [lam], v, states, PH_REFS if "phugoid" in (split or "") else SP_REFS,
-                              note=note))
+        out.append(_mode("aperiodic", (lam,), v, states, PH_REFS if "phugoid" in (split or "") else SP_REFS, note))
     return out
 
 
@@ -354,23 +424,24 @@ def _name_lateral(model, pairs, reals):
     states = model.states
     out = []
     if pairs:
-        pairs = sorted(pairs, key=lambda p: -_slip_content(model, p[1]))
+        if len(pairs) > 1:
+            pairs = sorted(pairs, key=lambda p: -_slip_content(model, p[1]))
         dr = pairs[0]
         out.append(_pair_mode("dutch_roll", dr, states, ("beta", "v", "r"), roll_slip=_roll_slip(model, dr[1])))
         for p in pairs[1:]:
             out.append(_pair_mode("roll_spiral", p, states, ("phi", "p"),
                                   note="coupled roll-spiral oscillation"))
-    reals = sorted(reals, key=lambda x: -abs(x[0]))
+    if len(reals) > 1:
+        reals = sorted(reals, key=lambda x: -abs(x[0]))
     n_named = 2 if len(pairs) <= 1 else 0
     for k, (lam, v) in enumerate(reals):
         if n_named and k == 0:
-            out.append(_make_mode("roll", [lam], v, states, ("p", "phi")))
+            out.append(_mode("roll", (lam,), v, states, ("p", "phi")))
         elif n_named and k == len(reals) - 1:
-            out.append(_make_mode("spiral", [lam], v, states, ("phi", "r")))
+            out.append(_mode("spiral", (lam,), v, states, ("phi", "r")))
         else:
-            out.append(_make_mode("aperiodic", [lam], v, states, ("beta", "v", "p"),
-                                  note="real root: the dutch roll has split into real roots" if not pairs
-                                  else "real root"))
+            out.append(_mode("aperiodic", (lam,), v, states, ("beta", "v", "p"),
+                             "real root: the dutch roll has split into real roots" if not pairs else "real root"))
     return out
 
 

@@ -9,10 +9,11 @@ ahead of it, altitude change) and accepts wind disturbances as extra inputs
 from __future__ import annotations
 
 import math
+import weakref
 
 import numpy as np
 
-from phugoid.core.lsim import lsim_zoh, uniform_step
+from phugoid.core.lsim import NO_OUTPUTS, output_spec, simulate_one
 from phugoid.errors import DataError, ModelError
 from phugoid.linear.model import LinearModel
 from phugoid.linear.timehistory import TimeHistory
@@ -38,6 +39,10 @@ DERIVED_OUTPUTS: dict[str, str] = {
     "alpha": "rad",         # when the model's state is w
     "theta": "rad",         # when the model's states are gamma and alpha
 }
+
+_COLS: dict = {}        # tuple of input columns -> the same as a read-only int array (made once)
+_DEFAULTS: dict = {}    # id(model) -> (weak reference, {(nz_x, gamma0): default outputs}), see _default_spec
+
 
 def _idx(model: LinearModel, *names):
     for n in names:
@@ -174,21 +179,129 @@ def _derived(model: LinearModel, Aa, Ba, name: str, *, nz_x, gamma0):
     raise ModelError(f"output '{name}' cannot be derived from states {', '.join(model.states)}")
 
 
-def _default_outputs(model: LinearModel, nz_x) -> tuple[str, ...]:
+def _default_outputs(model: LinearModel, Ba, nz_x, gamma0: float) -> tuple[tuple[str, ...], list]:
+    """The default output names and their specs (as :func:`_derived` gives them, for the input columns ``Ba``)."""
     if model.axes == "lateral":
         cands = ("n_y",)
     else:
         cands = ("alpha", "theta", "gamma", "n_z", "n_z_x", "h")
-    out = []
+    names, specs = [], []
     for name in cands:
         if name in model.states or (name == "n_z_x" and nz_x is None):
             continue
         try:
-            _derived(model, model.A, model.B, name, nz_x=nz_x, gamma0=0.0)
+            specs.append(_derived(model, model.A, Ba, name, nz_x=nz_x, gamma0=gamma0))
         except ModelError:
             continue
-        out.append(name)
-    return tuple(out)
+        names.append(name)
+    return tuple(names), specs
+
+
+def _inputs(model: LinearModel, inputs, N: int):
+    """(names, units, B, active columns, sources) for the model's inputs and the wind inputs given.
+
+    ``B`` has one column per name (the model's ``B``, read-only, then the
+    wind columns); ``sources`` one float array of N samples per active
+    column, in the order of the columns (a scalar is held).
+    """
+    names = model.inputs
+    if not inputs:
+        return names, model.input_units, model.B, _cols(()), ()
+    try:
+        if len(inputs) == 1:                # the common case, kept short: one of the model's inputs
+            (key, val), = inputs.items()
+            cols = (names.index(key),)
+            v = np.asarray(val, dtype=float)
+            if v.shape != (N,):
+                v = _samples(key, v, N)
+            active = _COLS.get(cols)
+            return names, model.input_units, model.B, _cols(cols) if active is None else active, (v,)
+        given = sorted((names.index(key), key, val) for key, val in inputs.items())
+        return (names, model.input_units, model.B, _cols(tuple(g[0] for g in given)),
+                tuple(_samples(key, val, N) for _, key, val in given))
+    except ValueError:                      # a wind input, or an unknown one
+        pass
+    units = model.input_units
+    extra = []
+    for key in inputs:
+        if key in names:
+            continue
+        if key not in WIND_INPUTS:
+            have = ", ".join(list(model.inputs) + list(WIND_INPUTS)) or "none"
+            raise ModelError(f"model has no input '{key}' (inputs: {have})")
+        names += (key,)
+        units += (WIND_INPUTS[key],)
+        extra.append(_wind_column(model, key))
+    B = np.column_stack([model.B] + extra)
+    B.setflags(write=False)                 # as the model's: one compiled kernel for both
+    given = sorted((names.index(key), key, val) for key, val in inputs.items())
+    return (names, units, B, _cols(tuple(g[0] for g in given)),
+            tuple(_samples(key, val, N) for _, key, val in given))
+
+
+def _samples(key: str, val, N: int) -> np.ndarray:
+    """One input's N samples as a float array (a scalar is held)."""
+    v = np.asarray(val, dtype=float)
+    if v.shape != (N,):
+        if v.ndim:
+            raise DataError(f"input '{key}' must have {N} samples (one per time), got shape {v.shape}")
+        v = np.full(N, float(v))
+    return v
+
+
+def _cols(cols: tuple) -> np.ndarray:
+    """The input columns as a read-only int array, made once per tuple of columns."""
+    a = _COLS.get(cols)
+    if a is None:
+        a = _COLS[cols] = np.array(cols, dtype=np.int64)
+        a.setflags(write=False)
+    return a
+
+
+def _default_spec(model: LinearModel, B, nz_x, gamma0: float):
+    """(names, units, packed spec, number of integrals) of the default outputs.
+
+    Worked out once per model object and (nz_x, gamma0) when ``B`` is the
+    model's own (no wind inputs), and kept while the model lives: they depend
+    on the model's matrices only, which a LinearModel never changes.
+    """
+    if B is not model.B:
+        names, specs = _default_outputs(model, B, nz_x, gamma0)
+        return _spec_of(names, specs, model.n_states, B.shape[1])
+    key = id(model)
+    entry = _DEFAULTS.get(key)
+    if entry is None or entry[0]() is not model:
+        entry = _DEFAULTS[key] = (weakref.ref(model, lambda _, k=key: _DEFAULTS.pop(k, None)), {})
+    got = entry[1].get((nz_x, gamma0))
+    if got is None:
+        names, specs = _default_outputs(model, B, nz_x, gamma0)
+        got = entry[1][nz_x, gamma0] = _spec_of(names, specs, model.n_states, B.shape[1])
+    return got
+
+
+def _spec_of(names, specs, n: int, m_all: int):
+    units = tuple([DERIVED_OUTPUTS[o] for o in names])
+    if not specs:
+        return names, units, NO_OUTPUTS, 0
+    spec = _output_spec(specs, n, m_all)
+    return names, units, spec, int(spec[1])
+
+
+def _output_spec(specs, n: int, m_all: int) -> np.ndarray:
+    """The derived outputs' rows packed for :func:`phugoid.core.lsim.simulate_one`."""
+    p = len(specs)
+    ints = [r for r in range(p) if specs[r][0] != "lin"]
+    C = np.zeros((p, n))
+    D = np.zeros((p, m_all))
+    iof = np.full(p, -1)
+    for r, (kind, c, d) in enumerate(specs):
+        if kind == "lin":
+            C[r] = c
+            D[r] = d
+    iof[ints] = np.arange(len(ints))
+    Ci = np.array([specs[r][1] for r in ints]).reshape(len(ints), n)
+    Di = np.array([specs[r][2] for r in ints]).reshape(len(ints), m_all)
+    return output_spec(C, D, Ci, Di, iof)
 
 
 # ---------------------------------------------------------------------------
@@ -225,7 +338,9 @@ def simulate_linear(model: LinearModel, t, inputs: dict | None = None, *, x0=Non
         Trim flight-path angle [rad], for the gravity term of ``n_z`` and the
         speed term of ``h``; 0 for level flight.
     backend : {"auto", "numba", "numpy"}
-        See :mod:`phugoid.core.lsim`.
+        ``"auto"``: numba when it is installed, else numpy (see
+        :mod:`phugoid.core.lsim`); the one that ran is the result's
+        ``backend``.
     name : str, optional
         Label of the result; the model's name by default.
 
@@ -237,7 +352,11 @@ def simulate_linear(model: LinearModel, t, inputs: dict | None = None, *, x0=Non
     -----
     Zero-order hold: ``x[k+1] = Ad x[k] + Bd u[k]`` with ``[Ad, Bd]`` from
     ``expm([[A, B], [0, 0]] dt)``, as :func:`scipy.signal.lsim` with
-    ``interp=False``.  Derived outputs (perturbations from trim):
+    ``interp=False``; the model is discretised once per call, for the
+    inputs given (the others are zero), by :func:`phugoid.core.lsim.simulate_one`.
+    The rows of the default outputs are worked out once per model object
+    (and ``nz_x``, ``gamma0``) and kept while it lives.  Derived outputs
+    (perturbations from trim):
 
     * ``gamma = theta - alpha`` (stability axes), or the state itself;
     * ``n_z = (V0 / g) gamma_dot - sin(gamma0) gamma`` [g], the change of the
@@ -247,7 +366,7 @@ def simulate_linear(model: LinearModel, t, inputs: dict | None = None, *, x0=Non
       jump in ``n_z``;
     * ``n_z_x = n_z + (x / g) q_dot`` at ``x`` metres ahead of the c.g.;
     * ``h``: ``h_dot = V0 cos(gamma0) gamma + sin(gamma0) u``, integrated
-      exactly by adding it as a state of the discretised system;
+      exactly as a state of the discretised system (augmented matrix);
     * ``n_y = (V0 / g)(beta_dot + r) - phi`` [g] (lateral, level flight).
 
     Wind inputs follow Stengel's disturbance matrix (Stengel (2012), Stengel (2014b)):
@@ -261,81 +380,59 @@ def simulate_linear(model: LinearModel, t, inputs: dict | None = None, *, x0=Non
     if not isinstance(model, LinearModel):
         raise ModelError(f"model must be a LinearModel, got {type(model).__name__}")
     t = np.asarray(t, dtype=float)
-    uniform_step(t)
-    N = t.size
+    if t.ndim != 1 or t.shape[0] < 2:
+        raise DataError(f"t must be a 1-D array of at least 2 times [s], got shape {t.shape}")
+    names, units, B, active, srcs = _inputs(model, inputs, t.shape[0])
+    x_init = None if x0 is None else _initial_state(model, x0)
+
+    # outputs: y = C x + D u (+ an integral z, z_dot = Ci x + Di u)
+    if outputs is None:
+        out_names, out_units, spec, n_int = _default_spec(model, B, nz_x, float(gamma0))
+    elif outputs:
+        out_names = tuple(outputs)
+        specs = [_derived(model, model.A, B, o, nz_x=nz_x, gamma0=float(gamma0)) for o in out_names]
+        allnames = model.states + out_names + names
+        if len(set(allnames)) != len(allnames):
+            raise DataError(f"TimeHistory names must be unique, got {', '.join(allnames)}")
+        out_units = tuple([DERIVED_OUTPUTS[o] for o in out_names])
+        spec = _output_spec(specs, model.n_states, B.shape[1])
+        n_int = int(spec[1])
+    else:
+        out_names = out_units = ()
+        spec, n_int = NO_OUTPUTS, 0
+
+    try:
+        t, U, X, Y, used, finite = simulate_one(model.A, B, spec, n_int, active, srcs, x_init, t, backend)
+    except DataError:
+        bad = [names[j] for j, v in zip(active.tolist(), srcs) if not np.all(np.isfinite(v))]
+        if bad:
+            raise DataError(f"input '{bad[0]}' must be finite (no NaN or inf)") from None
+        raise
+    if not finite:
+        bad = [not np.all(np.isfinite(a)) for a in (*X.T, *Y.T)]
+        what = (model.states + out_names)[bad.index(True)] if any(bad) else model.states[0]
+        raise ModelError(f"the response of {what} overflows (not finite): the input or initial condition is too "
+                         f"large for the model")
+    return TimeHistory.from_owned(t, X, Y, U, model.states, model.state_units, out_names, out_units, names, units,
+                                  model.name if name is None else name, float(model.V0),
+                                  {"nz_x": nz_x, "gamma0": float(gamma0)}, used)
+
+
+def _initial_state(model: LinearModel, x0) -> np.ndarray:
+    """x0 as a read-only array of the model's n states [state units] (from an array or a dict by name)."""
     n = model.n_states
-    inputs = dict(inputs or {})
-
-    # inputs: the model's, then any wind inputs given
-    names = list(model.inputs)
-    units = list(model.input_units)
-    cols = [model.B[:, j] for j in range(model.B.shape[1])]
-    for key in inputs:
-        if key in names:
-            continue
-        if key in WIND_INPUTS:
-            names.append(key)
-            units.append(WIND_INPUTS[key])
-            cols.append(_wind_column(model, key))
-        else:
-            have = ", ".join(list(model.inputs) + list(WIND_INPUTS)) or "none"
-            raise ModelError(f"model has no input '{key}' (inputs: {have})")
-    Ba = np.column_stack(cols) if cols else np.zeros((n, 0))
-    U = np.zeros((N, len(names)))
-    for key, val in inputs.items():
-        U[:, names.index(key)] = input_samples(key, val, N)
-
-    # initial state
-    if x0 is None:
-        x_init = np.zeros(n)
-    elif isinstance(x0, dict):
+    if isinstance(x0, dict):
         x_init = np.zeros(n)
         for key, val in x0.items():
             x_init[model.state_index(key)] = float(val)
     else:
-        x_init = np.asarray(x0, dtype=float).reshape(-1)
+        x_init = np.array(x0, dtype=float).reshape(-1)
         if x_init.shape != (n,):
             raise DataError(f"x0 must have {n} values (states {', '.join(model.states)}), got {x_init.size}")
-
-    # outputs
-    out_names = _default_outputs(model, nz_x) if outputs is None else tuple(outputs)
-    specs = [_derived(model, model.A, Ba, o, nz_x=nz_x, gamma0=float(gamma0)) for o in out_names]
-    n_int = sum(1 for s in specs if s[0] == "int")
-    Aa = np.zeros((n + n_int, n + n_int))
-    Aa[:n, :n] = model.A
-    Baug = np.zeros((n + n_int, Ba.shape[1]))
-    Baug[:n] = Ba
-    C = np.zeros((n + len(specs), n + n_int))
-    D = np.zeros((n + len(specs), Ba.shape[1]))
-    C[:n, :n] = np.eye(n)
-    k_int = n
-    for r, (kind, c, d) in enumerate(specs):
-        if kind == "lin":
-            C[n + r, :n] = c
-            D[n + r] = d
-        else:
-            Aa[k_int, :n] = c
-            Baug[k_int] = d
-            C[n + r, k_int] = 1.0
-            k_int += 1
-    xa0 = np.concatenate([x_init, np.zeros(n_int)])
     if not np.all(np.isfinite(x_init)):
         raise DataError(f"x0 must be finite (no NaN or inf): {dict(zip(model.states, x_init.tolist()))}")
-    with np.errstate(over="ignore", invalid="ignore"):
-        Y = lsim_zoh(Aa, Baug, U, t, xa0, C=C, D=D if np.any(D) else None, backend=backend)
-    if not np.all(np.isfinite(Y)):
-        col = int(np.argmax(~np.all(np.isfinite(Y), axis=0)))
-        what = (model.states + tuple(out_names))[col]
-        raise ModelError(f"the response of {what} overflows (not finite): the input or initial condition is too "
-                         f"large for the model")
-
-    return TimeHistory(
-        t=t, states=Y[:, :n], outputs=Y[:, n:], inputs=U,
-        state_names=model.states, state_units=model.state_units,
-        output_names=out_names, output_units=tuple(DERIVED_OUTPUTS[o] for o in out_names),
-        input_names=tuple(names), input_units=tuple(units),
-        name=model.name if name is None else name, V0=float(model.V0),
-        meta={"nz_x": nz_x, "gamma0": float(gamma0)})
+    x_init.setflags(write=False)            # as the zero state the kernel gets otherwise: one compiled kernel
+    return x_init
 
 
 def initial_condition_responses(model: LinearModel, t, *, magnitudes: dict | None = None,

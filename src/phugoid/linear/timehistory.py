@@ -100,6 +100,12 @@ class TimeHistory:
         Label (e.g. the model's name and the manoeuvre).
     V0 : float
         Reference airspeed of the model [m/s].
+    meta : dict
+        Settings of the run (e.g. ``nz_x``, ``gamma0``); not compared.
+    backend : str
+        What computed the history: ``"numba"`` or ``"numpy"`` for
+        :func:`~phugoid.linear.response.simulate_linear`, the integration
+        method for a nonlinear simulation, ``""`` when not told; not compared.
     """
 
     t: np.ndarray
@@ -115,6 +121,37 @@ class TimeHistory:
     name: str = ""
     V0: float = float("nan")
     meta: dict = field(default_factory=dict, compare=False)
+    backend: str = field(default="", compare=False)
+
+    @classmethod
+    def from_owned(cls, t, states, outputs, inputs, state_names, state_units, output_names, output_units,
+                   input_names, input_units, name, V0, meta, backend) -> "TimeHistory":
+        """A history from arrays a simulation has just made and hands over, neither copied nor checked.
+
+        For phugoid's simulations (the constructor copies and checks instead):
+        the arrays must be float64, ``t`` of shape ``(N,)`` and the others
+        ``(N, k)`` with one name and one unit (tuples) per column, the names
+        unique, and nothing else may refer to the arrays; they are made
+        read-only in place.
+
+        Parameters
+        ----------
+        t, states, outputs, inputs, state_names, state_units, output_names, output_units, input_names, input_units, name, V0, meta, backend
+            The fields, in this order.
+        """
+        t.setflags(write=False)
+        states.setflags(write=False)
+        if outputs.size:                    # an empty array has nothing to write to
+            outputs.setflags(write=False)
+        inputs.setflags(write=False)
+        self = object.__new__(cls)
+        # a frozen dataclass: the fields go straight into the instance dictionary, as its __init__ would
+        object.__setattr__(self, "__dict__", {
+            "t": t, "states": states, "outputs": outputs, "inputs": inputs, "state_names": state_names,
+            "state_units": state_units, "output_names": output_names, "output_units": output_units,
+            "input_names": input_names, "input_units": input_units, "name": name, "V0": V0,
+            "meta": meta, "backend": backend})
+        return self
 
     def __post_init__(self):
         t = _frozen(self.t)
@@ -222,7 +259,7 @@ class TimeHistory:
         """Plain-Python form (lists), SI units, for JSON."""
         def block(arr, names, units):
             return {n: {"unit": u, "values": arr[:, i].tolist()} for i, (n, u) in enumerate(zip(names, units))}
-        return {"name": self.name, "V0": self.V0, "t": self.t.tolist(),
+        return {"name": self.name, "V0": self.V0, "backend": self.backend, "t": self.t.tolist(),
                 "states": block(self.states, self.state_names, self.state_units),
                 "outputs": block(self.outputs, self.output_names, self.output_units),
                 "inputs": block(self.inputs, self.input_names, self.input_units)}
@@ -236,7 +273,8 @@ class TimeHistory:
     def __repr__(self) -> str:
         N = self.t.size
         head = (f"TimeHistory {self.name!r}: {N} samples"
-                + (f", t = {self.t[0]:g} .. {self.t[-1]:g} s" if N else ""))
+                + (f", t = {self.t[0]:g} .. {self.t[-1]:g} s" if N else "")
+                + (f", backend {self.backend}" if self.backend else ""))
         rows = [head, f"  {'variable':<12} {'unit':<7} {'min':>12} {'max':>12} {'final':>12}"]
         for name in self.names:
             x, unit = self._locate(name)

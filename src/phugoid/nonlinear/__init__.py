@@ -8,7 +8,11 @@
   as the minimum of the trim-error cost (Stengel (2014a)); level, climbing, turning; grids and batches;
 * :mod:`~phugoid.nonlinear.linearize`: F, G, L by central differences or analytically (Stengel (2012));
 * :mod:`~phugoid.nonlinear.simulate`: integration from a trim point to a
-  :class:`~phugoid.linear.timehistory.TimeHistory`.
+  :class:`~phugoid.linear.timehistory.TimeHistory` (:mod:`~phugoid.nonlinear.history`: perturbations
+  from the trim trajectory and the derived outputs);
+* :mod:`~phugoid.nonlinear.compiled`: the model packed for the compiled kernels of ``core.flight_rhs``
+  (the equations) and ``core.flight_loops`` (fixed-step RK4, Jacobians, Newton trim), numba, and the
+  choice of backend (``backend="auto" | "numba" | "numpy"`` of simulate, trim, linearize and the batches).
 
 Use them through :mod:`phugoid` (``phugoid.nonlinear_model``, ``phugoid.trim``, ``phugoid.linearize``,
 ``phugoid.simulate_nonlinear``).

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from phugoid.errors import ModelError, TrimError
+from phugoid.nonlinear.compiled import resolve
 from phugoid.nonlinear.model import NonlinearModel
 from phugoid.nonlinear.trim import trim
 from phugoid.nonlinear.trim_point import _DEG, _model, over_max_throttle
@@ -165,7 +166,7 @@ def _neighbour_guess(model, nb, V, h, gamma):
 
 
 def trim_batch(model: NonlinearModel, V, h, *, gamma=0.0, tol: float = 1e-8, max_iter: int = 20,
-               pitch_control: str = "elevator", max_throttle: float = 1.0) -> dict:
+               pitch_control: str = "elevator", max_throttle: float = 1.0, backend: str = "auto") -> dict:
     """Vectorised level-flight or climb trim of many conditions at once.
 
     Parameters
@@ -185,6 +186,11 @@ def trim_batch(model: NonlinearModel, V, h, *, gamma=0.0, tol: float = 1e-8, max
         The control trimming the pitching moment.
     max_throttle : float
         Throttle limit [-] (as :func:`trim`) for the ``over_max_throttle`` flags.
+    backend : {"auto", "numba", "numpy"}
+        One compiled loop over the conditions (``"numba"``; ``"auto"`` where
+        numba is installed and the model has no user callable,
+        :mod:`phugoid.nonlinear.compiled`), or the stacked Python right-hand
+        side (``"numpy"``).
 
     Returns
     -------
@@ -199,9 +205,14 @@ def trim_batch(model: NonlinearModel, V, h, *, gamma=0.0, tol: float = 1e-8, max
     -----
     The residual is that of :func:`trim` (the weighted trim error of Stengel (2014a));
     Newton's method with a forward-difference Jacobian, all conditions
-    stacked on the leading axis of one model evaluation, and a step halving
+    stacked on the leading axis of one model evaluation (``"numpy"``) or
+    one condition after the other in a compiled loop
+    (:func:`phugoid.core.flight_loops.trims`, the Jacobian carried by
+    Broyden's update between differencings), and a step halving
     when a step would raise the cost.  Points not converged after
-    ``max_iter`` iterations are flagged, not raised.
+    ``max_iter`` iterations are flagged, not raised.  The compiled loop
+    stops each condition at ``tol``; ``iterations`` is then the most any
+    condition took.
     """
     inputs = model.inputs_for("hybrid")
     if pitch_control not in inputs or "throttle" not in inputs:
@@ -213,6 +224,11 @@ def trim_batch(model: NonlinearModel, V, h, *, gamma=0.0, tol: float = 1e-8, max
     N = V.size
     ie, it = inputs.index(pitch_control), inputs.index("throttle")
     m = len(inputs)
+    kern, P, tab, _ = resolve(model, backend, 30 * N)
+    if kern is not None:
+        if model.atm_h is not None and N and not (model.atm_h[0] <= h.min() and h.max() <= model.atm_h[-1]):
+            model.air(h)            # raises the ModelError naming the table (nan too)
+        return _batch_compiled(model, kern, P, tab, V, h, gam, tol, max_iter, pitch_control, max_throttle, ie, it, m)
     rho, a = model.air(h)
     ae = model.aero
     qS = 0.5 * rho * V * V * ae.S
@@ -270,3 +286,21 @@ def trim_batch(model: NonlinearModel, V, h, *, gamma=0.0, tol: float = 1e-8, max
     u[:, ie], u[:, it] = z[:, 1], z[:, 2]
     return {"alpha": z[:, 0], "elevator": z[:, 1], "throttle": z[:, 2], "cost": cost, "converged": conv,
             "over_max_throttle": over_max_throttle(z[:, 2], max_throttle), "iterations": it_done, "x": x, "u": u}
+
+
+def _batch_compiled(model, kern, P, tab, V, h, gam, tol, max_iter, pitch_control, max_throttle, ie, it, m):
+    N = V.size
+    wts = np.empty((N, 3))
+    wts[:, 0] = 1.0 / model.g
+    wts[:, 1] = V / model.g
+    wts[:, 2] = model.aero.c / model.g
+    lims = [(-math.radians(20), math.radians(40)), model.control_limits.get(pitch_control),
+            model.control_limits.get("throttle")]
+    lo = np.array([v[0] for v in lims], dtype=float)
+    hi = np.array([v[1] for v in lims], dtype=float)
+    Z, out, x, u = np.empty((N, 3)), np.empty((N, 8)), np.empty((N, 4)), np.empty((N, m))
+    kern["trims"](P, tab, np.array(V), gam, False, h, np.zeros(m), ie, it, wts, lo, hi, float(tol),
+                  int(max_iter), 1.0, False, 0.0, 0.0, np.zeros(3, dtype=bool), Z, out, x, u)
+    return {"alpha": Z[:, 0], "elevator": Z[:, 1], "throttle": Z[:, 2], "cost": out[:, 7],
+            "converged": out[:, 4] != 0.0, "over_max_throttle": over_max_throttle(Z[:, 2], max_throttle),
+            "iterations": int(out[:, 3].max()) if N else 0, "x": x, "u": u}

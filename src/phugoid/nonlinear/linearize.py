@@ -46,7 +46,8 @@ import numpy as np
 from phugoid.errors import ModelError
 from phugoid.linear.model import LinearModel
 from phugoid.core.eom import stability_wind_to_earth
-from phugoid.nonlinear.model import UNITS, NonlinearModel
+from phugoid.nonlinear.compiled import FORM_CODES, altitude_error, resolve
+from phugoid.nonlinear.model import FORMS, UNITS, NonlinearModel
 from phugoid.nonlinear.trim_point import TrimPoint, _alt
 
 __all__ = ["Jacobians", "linearize", "central_difference", "step_sizes", "hybrid_jacobians",
@@ -213,8 +214,11 @@ def _disturbances(form):
     return ("u_wind", "v_wind", "w_wind") if form == "full" else ("u_wind", "w_wind")
 
 
+_STATE_UNITS = {f: tuple(UNITS[s] for s in states) for f, states in FORMS.items()}
+
+
 def linearize(point: TrimPoint, *, form: str = "hybrid", method: str = "numerical",
-              rel_step: float | None = None) -> Jacobians:
+              rel_step: float | None = None, backend: str = "auto") -> Jacobians:
     """F, G and L of the nonlinear model at a trim point.
 
     Parameters
@@ -228,6 +232,12 @@ def linearize(point: TrimPoint, *, form: str = "hybrid", method: str = "numerica
         Central differences (any form) or Stengel's formulas (hybrid only).
     rel_step : float, optional
         Relative central-difference step (default eps^(1/3)).
+    backend : {"auto", "numba", "numpy"}
+        ``"numerical"``: the central differences on the compiled right-hand
+        side (``"numba"``; ``"auto"`` where numba is installed and the model
+        has no user callable, :mod:`phugoid.nonlinear.compiled`) or on the
+        Python one (``"numpy"``); the same steps, the same Jacobians to
+        rounding.
 
     Returns
     -------
@@ -243,27 +253,49 @@ def linearize(point: TrimPoint, *, form: str = "hybrid", method: str = "numerica
                              f"or method='numerical' (got form '{form}')")
         F, G, L = hybrid_jacobians(model, point)
     elif method == "numerical":
-        F, G, L = _numerical(model, point, form, rel_step)
+        F, G, L = _numerical(model, point, form, rel_step, backend)
     else:
         raise ModelError(f"method must be 'numerical' or 'analytical', got {method!r}")
     rho, _ = model.air(_alt(model, point.h))
     dist = _disturbances(form)
-    return Jacobians(F=F, G=G, L=L, states=states, state_units=tuple(UNITS[s] for s in states),
+    return Jacobians(F=F, G=G, L=L, states=states, state_units=_STATE_UNITS[form],
                      inputs=model.inputs_for(form), input_units=model.input_units(form), disturbances=dist,
-                     disturbance_units=tuple("m/s" for _ in dist), form=form, method=method, name=model.name,
+                     disturbance_units=("m/s",) * len(dist), form=form, method=method, name=model.name,
                      V0=point.V, g=model.g, rho=float(rho), point=point)
 
 
-def _numerical(model, point, form, rel_step):
+def _typicals(model, form, *, with_winds=True):
+    """(s_j with 1 for speeds, which j are speeds) over (states, inputs[, winds]) of ``form`` (:func:`_typical`).
+
+    Kept per model object: it depends only on the model's lists of states and inputs.
+    """
+    cache = model.__dict__.setdefault("_typ_cache", {})
+    key = (form, with_winds)
+    if key not in cache:
+        units = [UNITS[s] for s in model.states(form)] + list(model.input_units(form)) + \
+            (["m/s"] * len(_disturbances(form)) if with_winds else [])
+        cache[key] = (np.array([_typical(u, 1.0) for u in units]), np.array([u == "m/s" for u in units]))
+    return cache[key]
+
+
+def _numerical(model, point, form, rel_step, backend):
     x0 = point.state(form)
     u0 = point.input_vector(form)
     n, m = x0.size, u0.size
-    dist = _disturbances(form)
-    k = len(dist)
+    k = len(_disturbances(form))
     z0 = np.concatenate([x0, u0, np.zeros(k)])
-    units = [UNITS[s] for s in model.states(form)] + list(model.input_units(form)) + ["m/s"] * k
-    steps = step_sizes(z0, [_typical(u, point.V) for u in units], rel=rel_step)
+    base, mps = _typicals(model, form)
     ha = _alt(model, point.h) if form in ("body", "hybrid") else None
+    kern, P, tab, _ = resolve(model, backend, 2 * z0.size)
+    if kern is not None:
+        J = np.empty((1, n, n + m + k))
+        if kern["jacobians"](P, tab, FORM_CODES[form], z0.reshape(1, -1), n, m, k, float(point.gamma), ha is None,
+                             np.array([0.0 if ha is None else float(ha)]), base, mps, np.array([float(point.V)]),
+                             EPS_STEP if rel_step is None else float(rel_step), J, np.zeros(2)):
+            altitude_error(model, point.h)
+        return J[0, :, :n], J[0, :, n:n + m], J[0, :, n + m:]
+    typ = np.where(mps, point.V, base)
+    steps = step_sizes(z0, typ, rel=rel_step)
 
     def fun(Z):
         X, U, W = Z[:, :n], Z[:, n:n + m], Z[:, n + m:]
@@ -276,7 +308,8 @@ def _numerical(model, point, form, rel_step):
     return J[:, :n], J[:, n:n + m], J[:, n + m:]
 
 
-def linearize_batch(model: NonlinearModel, X, U, *, form: str = "hybrid", h=None, rel_step: float | None = None):
+def linearize_batch(model: NonlinearModel, X, U, *, form: str = "hybrid", h=None, rel_step: float | None = None,
+                    backend: str = "auto"):
     """F (N, n, n) and G (N, n, m) at N points at once, by central differences.
 
     Parameters
@@ -291,19 +324,33 @@ def linearize_batch(model: NonlinearModel, X, U, *, form: str = "hybrid", h=None
         Altitudes of the 4-state forms [m].
     rel_step : float, optional
         Relative step (default eps^(1/3)).
+    backend : {"auto", "numba", "numpy"}
+        As :func:`linearize`: one compiled loop over the points, or the
+        stacked Python right-hand side.
     """
     X = np.asarray(X, dtype=float)
     U = np.asarray(U, dtype=float)
     N, n = X.shape
     m = U.shape[1]
     Z0 = np.concatenate([X, U], axis=1)
+    k = n + m
+    rel = EPS_STEP if rel_step is None else rel_step
+    kern, P, tab, _ = resolve(model, backend, 2 * k * N)
+    V0 = np.abs(X[:, 0]) if form.startswith("hybrid") else np.hypot(X[:, 0], X[:, 1])
+    if kern is not None:      # the steps below, in the loop
+        base, mps = _typicals(model, form, with_winds=False)
+        J = np.empty((N, n, k))
+        H = np.zeros(1) if h is None else np.array(np.broadcast_to(np.asarray(h, dtype=float), (N,)))  # writable:
+        # a read-only array is another type to numba, and would compile the loop once more
+        info = np.zeros(2)
+        if kern["jacobians"](P, tab, FORM_CODES[form], Z0, n, m, 0, 0.0, h is None, H, base, mps, np.array(V0),
+                             float(rel), J, info):
+            altitude_error(model, info[1])
+        return J[:, :, :n], J[:, :, n:]
     units = [UNITS[s] for s in model.states(form)] + list(model.input_units(form))
-    V0 = np.linalg.norm(X[:, :1], axis=1) if form.startswith("hybrid") else np.hypot(X[:, 0], X[:, 1])
     typ = np.array([[(v if u == "m/s" else _typical(u, 1.0)) for u in units] for v in [1.0]])
     typ = np.where(np.array(units) == "m/s", V0[:, None], typ)
-    rel = EPS_STEP if rel_step is None else rel_step
     steps = (Z0 + rel * np.maximum(np.abs(Z0), typ)) - Z0
-    k = n + m
     Z = np.repeat(Z0[:, None, :], 2 * k, axis=1)
     i = np.arange(k)
     Z[:, 2 * i, i] += steps

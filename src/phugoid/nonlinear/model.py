@@ -149,6 +149,12 @@ class NonlinearModel:
         object.__setattr__(self, "inputs", tuple(self.inputs))
         csa, ssa = math.cos(self.alpha_s), math.sin(self.alpha_s)
         object.__setattr__(self, "_cs", (csa, ssa))
+        lon = tuple(i for i in self.inputs if i in LON_AERO_CONTROLS or i == "throttle")
+        object.__setattr__(self, "_inputs_of", {"lon": lon, "full": self.inputs})
+        object.__setattr__(self, "_input_units_of", {k: tuple("-" if i == "throttle" else "rad" for i in v)
+                                                     for k, v in self._inputs_of.items()})
+        object.__setattr__(self, "_input_index", {k: np.array([self.inputs.index(i) for i in v], dtype=np.intp)
+                                                  for k, v in self._inputs_of.items()})
         if self.atm_h is not None:      # uniform grid: O(1) lookup for one altitude
             h = self.atm_h
             object.__setattr__(self, "_atm_fast", (float(h[0]), float(h[1] - h[0]), h.size,
@@ -168,13 +174,15 @@ class NonlinearModel:
 
     def inputs_for(self, form: str) -> tuple[str, ...]:
         """Inputs of a form: the longitudinal controls and throttle, or all for ``full``."""
-        self.states(form)
-        if form == "full":
-            return self.inputs
-        return tuple(i for i in self.inputs if i in LON_AERO_CONTROLS or i == "throttle")
+        if form not in FORMS:
+            self.states(form)
+        return self._inputs_of["full" if form == "full" else "lon"]
 
     def input_units(self, form: str) -> tuple[str, ...]:
-        return tuple("-" if i == "throttle" else "rad" for i in self.inputs_for(form))
+        """Units of :meth:`inputs_for` (``rad``; ``-`` for throttle)."""
+        if form not in FORMS:
+            self.states(form)
+        return self._input_units_of["full" if form == "full" else "lon"]
 
     def air(self, h):
         """(rho [kg/m^3], a [m/s]) at altitude h [m]; the reference values for ``None``."""

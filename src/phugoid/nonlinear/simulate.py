@@ -4,7 +4,14 @@
 (:func:`phugoid.nonlinear.trim.trim`), integrates the state equations of
 :mod:`phugoid.core.eom` with scipy's ``solve_ivp`` or a fixed-step RK4, and
 returns a :class:`~phugoid.linear.response.TimeHistory` of perturbations from
-the trim with the same column names as the linear responses.
+the trim with the same column names as the linear responses
+(:mod:`phugoid.nonlinear.history`).
+
+The right-hand side is compiled where it can be (:mod:`phugoid.nonlinear.compiled`:
+the equations in ``core.flight_rhs``, the fixed-step RK4 loop in ``core.flight_loops``,
+numba): RK4 then runs entirely in the compiled loop, the inputs sampled per step; the
+adaptive solvers call the compiled right-hand side.  A model with a user callable runs on the
+Python right-hand side, and ``meta["backend"]``, ``meta["backend_note"]`` say which ran and why.
 """
 from __future__ import annotations
 
@@ -14,111 +21,18 @@ import time
 import numpy as np
 
 from phugoid.core import eom
+from phugoid.core.flight_loops import NONFINITE
+from phugoid.core.flight_rhs import NAUX
 from phugoid.errors import DataError, ModelError
 from phugoid.linear.response import input_samples
-from phugoid.linear.timehistory import TimeHistory
-from phugoid.nonlinear.aero import LAT_AERO_CONTROLS, LON_AERO_CONTROLS
+from phugoid.nonlinear.compiled import FORM_CODES, altitude_error, resolve
+from phugoid.nonlinear.history import as_history
 from phugoid.nonlinear.model import FORMS, METHODS, UNITS, NonlinearModel, nonlinear_model
 from phugoid.nonlinear.trim import trim
 from phugoid.nonlinear.trim_point import TrimPoint
 
 
 _WIND_KEYS = ("u_wind", "v_wind", "w_wind", "alpha_wind", "beta_wind")
-
-
-def _derived_abs(model, form, X, U, Wd, g, ha=None):
-    """Absolute V, alpha, beta, theta, gamma, h, n_z for states X (N, n)."""
-    cols = {}
-    if form.startswith("hybrid"):
-        V, gam, al = X[:, 0], X[:, 1], X[:, 3]
-        cols.update(V=V, alpha=al, theta=gam + al, gamma=gam)
-        if form == "hybrid6":
-            cols["h"] = X[:, 5]
-    elif form.startswith("body"):
-        u, w, th = X[:, 0], X[:, 1], X[:, 3]
-        V, al = np.hypot(u, w), np.arctan2(w, u)
-        cols.update(V=V, alpha=al, theta=th, gamma=th - al)
-        if form == "body6":
-            cols["h"] = -X[:, 5]
-    else:
-        u, v, w = X[:, 0], X[:, 1], X[:, 2]
-        V = np.sqrt(u * u + v * v + w * w)
-        xd, yd, zd = eom.earth_velocity(u, v, w, X[:, 9], X[:, 10], X[:, 11])
-        cols.update(V=V, alpha=np.arctan2(w, u), beta=np.arcsin(v / V), theta=X[:, 10],
-                    gamma=np.arcsin(np.clip(-zd / V, -1, 1)), h=-X[:, 5])
-    # normal load factor: n_z = (V gamma_dot + g cos(gamma)) / g (Stengel (2014a)), from the equations
-    if form != "full":
-        Xd = model.f(form, X, U, Wd, h=ha)
-        if form.startswith("hybrid"):
-            gd = Xd[:, 1]
-        else:
-            u, w = X[:, 0], X[:, 1]
-            ad = (u * Xd[:, 1] - w * Xd[:, 0]) / (u * u + w * w)
-            gd = Xd[:, 3] - ad  # gamma_dot = theta_dot - alpha_dot (states u, w, q, theta)
-        cols["n_z"] = (cols["V"] * gd + g * np.cos(cols["gamma"])) / g
-    else:
-        Xd = model.f_full(X, U, Wd)
-        # specific force along -z of the stability axes (plane of symmetry), in g
-        u, v, w = X[:, 0], X[:, 1], X[:, 2]
-        H = eom.body_to_earth(X[:, 9], X[:, 10], X[:, 11])
-        ax = Xd[:, 0] - X[:, 8] * v + X[:, 7] * w - g * H[:, 2, 0]
-        az = Xd[:, 2] - X[:, 7] * u + X[:, 6] * v - g * H[:, 2, 2]
-        al = cols["alpha"]
-        cols["n_z"] = -(az * np.cos(al) - ax * np.sin(al)) / g
-    return cols
-
-
-_POSITIONS = {"body6": (4, 5), "hybrid6": (4, 5), "full": (3, 4, 5, 11)}
-
-
-def _nominal(model, form, Xtrim, Utrim, t, point, ha):
-    """The trim trajectory: constant dynamic states, positions (and heading) moving with the trim rates."""
-    N = t.size
-    Xn = np.repeat(Xtrim[None, :], N, axis=0)
-    if form not in _POSITIONS:
-        return Xn
-    tt = t - t[0]
-    xd = model.f(form, Xtrim, Utrim, h=ha if form in ("body", "hybrid") else None)
-    idx = _POSITIONS[form]
-    if form == "full" and point.turn_rate != 0.0:
-        w = point.turn_rate
-        vx, vy = xd[3], xd[4]
-        s_, c_ = np.sin(w * tt), np.cos(w * tt)
-        Xn[:, 3] = Xtrim[3] + (vx * s_ + vy * (c_ - 1.0)) / w
-        Xn[:, 4] = Xtrim[4] + (vx * (1.0 - c_) + vy * s_) / w
-        Xn[:, 5] = Xtrim[5] + xd[5] * tt
-        Xn[:, 11] = Xtrim[11] + w * tt
-        return Xn
-    for i in idx:
-        Xn[:, i] = Xtrim[i] + xd[i] * tt
-    return Xn
-
-
-def _as_history(name, model, form, t, X, Xtrim, U, Utrim, inputs_names, Wd_hist, wind_names, wind_vals, point, meta,
-                ha=None):
-    states = FORMS[form]
-    g = model.g
-    Xn = _nominal(model, form, Xtrim, Utrim, t, point, ha)
-    dX = X - Xn
-    Wd = None
-    if Wd_hist is not None:
-        Wd = eom.stability_wind_to_earth(Wd_hist, point.gamma)
-    der = _derived_abs(model, form, X, U, Wd, g, ha)
-    der0 = _derived_abs(model, form, Xn, np.repeat(Utrim[None, :], t.size, axis=0), None, g, ha)
-    out_names = [k for k in ("V", "alpha", "beta", "theta", "gamma", "n_z", "h") if k in der and k not in states]
-    meta["absolute_states"] = X
-    outs = np.column_stack([der[k] - der0[k] for k in out_names]) if out_names else np.zeros((t.size, 0))
-    out_units = tuple("g" if k == "n_z" else UNITS[k] for k in out_names)
-    in_vals = [U[:, j] - Utrim[j] for j in range(len(inputs_names))] + list(wind_vals)
-    in_names = tuple(inputs_names) + tuple(wind_names)
-    in_units = tuple("-" if n == "throttle" else ("rad" if n in LON_AERO_CONTROLS + LAT_AERO_CONTROLS
-                                                  or n.endswith("_wind") and n[0] in "ab" else "m/s")
-                     for n in in_names)
-
-    return TimeHistory(t=t, states=dX, outputs=outs, inputs=np.column_stack(in_vals) if in_vals else
-                       np.zeros((t.size, 0)), state_names=states, state_units=tuple(UNITS[s] for s in states),
-                       output_names=tuple(out_names), output_units=out_units, input_names=in_names,
-                       input_units=in_units, name=name, V0=float(point.V), meta=meta)
 
 
 def _rk4(fun, t, X0, Useg, n_sub):
@@ -144,7 +58,7 @@ def _rk4(fun, t, X0, Useg, n_sub):
 def simulate_nonlinear(aircraft, condition=None, t=None, inputs: dict | None = None, *, method: str = "RK45",
                        form: str = "body6", x0: dict | None = None, gamma: float = 0.0, rtol: float = 1e-8,
                        atol: float | None = None, max_step: float | None = None, name: str | None = None,
-                       max_segments: int = 400, **model_options):
+                       max_segments: int = 400, backend: str = "auto", **model_options):
     """Nonlinear time response from a trim point, as perturbations from the trim.
 
     Parameters
@@ -184,6 +98,11 @@ def simulate_nonlinear(aircraft, condition=None, t=None, inputs: dict | None = N
         Piecewise integration between input changes up to this many segments
         (exact handling of step inputs); beyond, one integration with the
         held inputs looked up at each evaluation.
+    backend : {"auto", "numba", "numpy"}
+        The compiled right-hand side and RK4 loop (``"numba"``), the Python
+        right-hand side (``"numpy"``), or the compiled one where numba is
+        installed and the model has no user callable (``"auto"``); see
+        :mod:`phugoid.nonlinear.compiled`.
 
     Returns
     -------
@@ -201,13 +120,12 @@ def simulate_nonlinear(aircraft, condition=None, t=None, inputs: dict | None = N
     TrimError
         The condition does not trim.
     """
-    from scipy.integrate import solve_ivp
-
-
     if method not in METHODS:
         raise ModelError(f"unknown integration method '{method}'; expected one of {', '.join(METHODS)}")
     if form not in FORMS:
         raise ModelError(f"unknown form '{form}'; expected one of {', '.join(FORMS)}")
+    if backend not in ("auto", "numba", "numpy"):
+        raise ModelError(f"unknown backend {backend!r}; expected one of auto, numba, numpy")
     if isinstance(condition, TrimPoint):
         point = condition
         model = point.model
@@ -269,9 +187,37 @@ def simulate_nonlinear(aircraft, condition=None, t=None, inputs: dict | None = N
         X0[states.index(key)] += v
     Wearth = eom.stability_wind_to_earth(Wd, point.gamma) if has_wind else None
     ha = None if form not in ("body", "hybrid") else (None if point.h == model.h_ref else point.h)
+    n_sub = 1 if max_step is None else max(1, int(math.ceil(float(np.max(np.diff(t))) / max_step - 1e-9)))
+    kern, P, tab, note = resolve(model, backend, (4 * n_sub if method == "RK4" else 6) * (N - 1))
+    n = X0.size
+    if kern is not None:
+        fcode, use_ref, hval = FORM_CODES[form], ha is None, 0.0 if ha is None else float(ha)
+        W = np.ascontiguousarray(Wearth) if has_wind else np.zeros((1, len(wind_keys)))
+        f_one, f_many = kern["rhs"], kern["rhs_rows"]
+        aux = np.empty(NAUX)
 
-    def rhs(x, u, w):
-        return model.f(form, x, u, w, h=ha)
+        def rhs(x, u, w, wind=has_wind):
+            out = np.empty(n)
+            if f_one(P, tab, fcode, np.ascontiguousarray(x), u, W[0] if w is None else w, wind, use_ref, hval, out,
+                     aux):
+                altitude_error(model, -x[5] if form in ("body6", "full") else (x[5] if form == "hybrid6" else ha))
+            return out
+
+        def rows(Xr, Ur, Wr, wind):
+            Xr = np.ascontiguousarray(Xr)
+            out = np.empty_like(Xr)
+            info = np.zeros(2)
+            if f_many(P, tab, fcode, Xr, Ur, Wr, wind, use_ref, np.full(1, hval), out, info):
+                altitude_error(model, info[1])
+            return out
+    else:
+        def rhs(x, u, w):
+            return model.f(form, x, u, w, h=ha)
+
+        def rows(Xr, Ur, Wr, wind):
+            return model.f(form, Xr, Ur, Wr if wind else None, h=ha)
+
+        W = Wearth
 
     scale = np.array([{"m/s": point.V, "rad": 1.0, "rad/s": 1.0, "m": max(point.V, abs(point.h))}[UNITS[s]]
                       for s in states])
@@ -279,77 +225,101 @@ def simulate_nonlinear(aircraft, condition=None, t=None, inputs: dict | None = N
     t0 = time.perf_counter()
 
     def integrate():
-        nfev = 0
         if method == "RK4":
-            dt = np.diff(t)
-            n_sub = 1 if max_step is None else max(1, int(math.ceil(float(np.max(dt)) / max_step - 1e-9)))
+            if kern is not None:
+                # column-major: the derived outputs and perturbations then read contiguous columns
+                X, Xd, info = np.empty((N, n), order="F"), np.empty((N, n), order="F"), np.zeros(2)
+                st = kern["rk4"](P, tab, fcode, np.array(t), X0, U, W, has_wind, use_ref, hval, n_sub, X, Xd, info)
+                if st == NONFINITE:
+                    X[int(info[0]):] = np.nan      # refused below, at the first of these samples
+                elif st:
+                    altitude_error(model, info[1])
+                return X, Xd, 4 * n_sub * (N - 1)
             segs = [(U[k], None if Wearth is None else Wearth[k]) for k in range(N - 1)]
             X, nfev = _rk4(rhs, t, X0, segs, n_sub)
-        else:
-            change = np.ones(N, dtype=bool)
-            if N > 1:
-                change[1:] = np.any(U[1:] != U[:-1], axis=1)
-                if has_wind:
-                    change[1:] |= np.any(Wd[1:] != Wd[:-1], axis=1)
-            if callables:
-                change[:] = False
-            change[0] = True
-            starts = np.flatnonzero(change)
-            X = np.empty((N, X0.size))
-            x = X0
-            kw = dict(method=method, rtol=rtol, atol=atol_v)
-            if max_step is not None:
-                kw["max_step"] = max_step
-            if len(starts) <= max_segments and not callables:
-                bounds = list(starts) + [N - 1]
-                for i, k0 in enumerate(starts):
-                    k1 = bounds[i + 1]
-                    if k1 == k0:
-                        X[k0] = x
-                        continue
-                    u, w = U[k0], (None if Wearth is None else Wearth[k0])
-                    sol = solve_ivp(lambda tt, xx: rhs(xx, u, w), (t[k0], t[k1]), x, t_eval=t[k0:k1 + 1], **kw)
-                    if not sol.success:
-                        raise ModelError(f"integration failed at t = {sol.t[-1]:.4g} s: {sol.message}")
-                    nfev += sol.nfev
-                    X[k0:k1 + 1] = sol.y.T
-                    x = sol.y[:, -1]
-            else:
-                def lookup(tt):
-                    k = min(max(int(np.searchsorted(t, tt, side="right")) - 1, 0), N - 1)
-                    return k
-
-                if callables:
-                    def fun(tt, xx):
-                        k = lookup(tt)
-                        u = U[k].copy()
-                        for key, f in callables.items():
-                            if key in names:
-                                u[names.index(key)] = u_trim[names.index(key)] + float(f(tt))
-                        ww = None if Wearth is None else Wearth[k]
-                        return rhs(xx, u, ww)
-                else:
-                    def fun(tt, xx):
-                        k = lookup(tt)
-                        return rhs(xx, U[k], None if Wearth is None else Wearth[k])
-                sol = solve_ivp(fun, (t[0], t[-1]), X0, t_eval=t, **kw)
-                if not sol.success:
-                    raise ModelError(f"integration failed at t = {sol.t[-1]:.4g} s: {sol.message}")
-                nfev = sol.nfev
-                X = sol.y.T
-        return X, nfev
+            return X, None, nfev
+        X, nfev = _adaptive(rhs, t, X0, U, Wd, Wearth, has_wind, callables, names, u_trim, method, rtol, atol_v,
+                            max_step, max_segments)
+        return X, None, nfev
 
     with np.errstate(all="ignore"):     # a state that leaves the finite numbers is refused below
-        X, nfev = integrate()
-    bad = ~np.all(np.isfinite(X), axis=1)
-    if np.any(bad):
+        X, Xd, nfev = integrate()
+    wall = time.perf_counter() - t0
+    bad = ~np.all(np.isfinite(X), axis=1) if (Xd is None or np.isnan(X[-1, 0])) else None
+    if bad is not None and np.any(bad):
         k = int(np.argmax(bad))
         raise ModelError(f"{model.source or model.name}, condition '{model.condition_name}': the nonlinear "
                          f"simulation left the finite numbers at t = {t[k]:.4g} s (inputs or initial "
                          f"state far outside what the model can fly)")
-    wall = time.perf_counter() - t0
+    if Xd is None:
+        Xd = rows(X, U, W, has_wind)
     meta = {"trim": point, "method": method, "form": form, "nfev": int(nfev), "wall_time_s": wall,
             "real_time_factor": (t[-1] - t[0]) / wall if wall > 0 else math.inf, "nonlinear": True,
-            "gamma0": point.gamma}
-    return _as_history(name or f"{model.name} nonlinear ({method})", model, form, t, X, x_trim, U, u_trim, names,
-                       Wd if has_wind else None, wind_given, wind_vals, point, meta, ha=ha)
+            "gamma0": point.gamma, "backend": "numpy" if kern is None else "numba", "backend_note": note}
+    xd_trim = rhs(x_trim, u_trim, None, False) if kern is not None else model.f(form, x_trim, u_trim, h=ha)
+
+    def f_nominal(Xr):      # still air, trim inputs
+        if kern is not None:
+            return rows(Xr, u_trim[None, :], np.zeros((1, W.shape[1])), False)
+        return rows(Xr, np.repeat(u_trim[None, :], Xr.shape[0], axis=0), None, False)
+
+    return as_history(name or f"{model.name} nonlinear ({method})", model, form, t, X, Xd, x_trim, xd_trim, U,
+                      u_trim, names, wind_given, wind_vals, point, meta, f_nominal)
+
+
+def _adaptive(rhs, t, X0, U, Wd, Wearth, has_wind, callables, names, u_trim, method, rtol, atol_v, max_step,
+              max_segments):
+    """scipy ``solve_ivp``: piecewise between input changes, or with the held inputs looked up."""
+    from scipy.integrate import solve_ivp
+
+    N = t.size
+    nfev = 0
+    change = np.ones(N, dtype=bool)
+    if N > 1:
+        change[1:] = np.any(U[1:] != U[:-1], axis=1)
+        if has_wind:
+            change[1:] |= np.any(Wd[1:] != Wd[:-1], axis=1)
+    if callables:
+        change[:] = False
+    change[0] = True
+    starts = np.flatnonzero(change)
+    X = np.empty((N, X0.size))
+    x = X0
+    kw = dict(method=method, rtol=rtol, atol=atol_v)
+    if max_step is not None:
+        kw["max_step"] = max_step
+    if len(starts) <= max_segments and not callables:
+        bounds = list(starts) + [N - 1]
+        for i, k0 in enumerate(starts):
+            k1 = bounds[i + 1]
+            if k1 == k0:
+                X[k0] = x
+                continue
+            u, w = U[k0], (None if Wearth is None else Wearth[k0])
+            sol = solve_ivp(lambda tt, xx: rhs(xx, u, w), (t[k0], t[k1]), x, t_eval=t[k0:k1 + 1], **kw)
+            if not sol.success:
+                raise ModelError(f"integration failed at t = {sol.t[-1]:.4g} s: {sol.message}")
+            nfev += sol.nfev
+            X[k0:k1 + 1] = sol.y.T
+            x = sol.y[:, -1]
+        return X, nfev
+
+    def lookup(tt):
+        return min(max(int(np.searchsorted(t, tt, side="right")) - 1, 0), N - 1)
+
+    if callables:
+        def fun(tt, xx):
+            k = lookup(tt)
+            u = U[k].copy()
+            for key, f in callables.items():
+                if key in names:
+                    u[names.index(key)] = u_trim[names.index(key)] + float(f(tt))
+            return rhs(xx, u, None if Wearth is None else Wearth[k])
+    else:
+        def fun(tt, xx):
+            k = lookup(tt)
+            return rhs(xx, U[k], None if Wearth is None else Wearth[k])
+    sol = solve_ivp(fun, (t[0], t[-1]), X0, t_eval=t, **kw)
+    if not sol.success:
+        raise ModelError(f"integration failed at t = {sol.t[-1]:.4g} s: {sol.message}")
+    return sol.y.T, sol.nfev

@@ -19,7 +19,11 @@ carries the residual and the closest point found.
 * level flight and climb or descent (``gamma``): the hybrid equations
   (V, gamma, q, alpha) of :mod:`phugoid.core.eom` with q = 0; free: alpha,
   elevator, throttle (the controls listed in ``controls`` that the aircraft
-  has); residuals V_dot, gamma_dot, q_dot.
+  has); residuals V_dot, gamma_dot, q_dot.  With as many free variables as
+  residuals the zero of the residual is found first by Newton's method on
+  the compiled equations (``core.flight_loops``, through
+  :mod:`phugoid.nonlinear.compiled`), and by ``least_squares`` when that
+  does not converge (bounds active, no trim), which gives the errors.
 * coordinated turn (``turn_rate``): the 12-state equations, in
   :mod:`phugoid.nonlinear.turn`.
 
@@ -38,6 +42,8 @@ import math
 import numpy as np
 
 from phugoid.errors import ModelError, PhugoidError, TrimError
+from phugoid.core.flight_loops import POLISH
+from phugoid.nonlinear.compiled import BACKENDS, python_kernels, resolve
 from phugoid.nonlinear.trim_point import TrimPoint, _alt, _model, _n_z
 from phugoid.nonlinear.trim_solver import (check_request, check_throttle, free_controls, initial_guess,
                                            raise_not_converged, request_text, solve, validity_warnings)
@@ -49,7 +55,7 @@ __all__ = ["trim"]
 def trim(model, condition=None, *, V=None, h=None, gamma: float = 0.0, turn_rate: float = 0.0, controls=None,
          weights=None, tol: float = 1e-8, max_nfev: int = 400, guess=None, coordination: str = "ball",
          alpha_limits=(-math.radians(20), math.radians(40)), max_throttle: float = 1.0,
-         on_max_throttle: str = "warn", **model_options) -> TrimPoint:
+         on_max_throttle: str = "warn", backend: str = "auto", **model_options) -> TrimPoint:
     """Trim the nonlinear model in steady level flight, climb/descent or a coordinated turn.
 
     Parameters
@@ -94,6 +100,14 @@ def trim(model, condition=None, *, V=None, h=None, gamma: float = 0.0, turn_rate
     on_max_throttle : {"warn", "raise"}
         Above ``max_throttle``: return the point with a warning in
         ``warnings`` (default), or raise :class:`TrimError`.
+    backend : {"auto", "numba", "numpy"}
+        Straight flight with two free controls: Newton's method on the
+        compiled right-hand side (``"numba"``; ``"auto"`` where numba is
+        installed and the model has no user callable, compiled once numba is
+        loaded and run as Python before, see :mod:`phugoid.nonlinear.compiled`),
+        falling back to the least-squares solver when it does not converge;
+        ``"numpy"``: the least-squares solver on the Python right-hand side.
+        They give the same trim (to about 1e-12 rad) and the same errors.
 
     Returns
     -------
@@ -121,7 +135,11 @@ def trim(model, condition=None, *, V=None, h=None, gamma: float = 0.0, turn_rate
     -----
     Stengel (2014a): "define a scalar, positive-definite trim error cost
     function" and minimise it; here with :func:`scipy.optimize.least_squares`
-    (method ``"trf"``).
+    (method ``"trf"``), or, for straight flight with as many free variables
+    as residuals, by Newton's method on the same weighted residual with a
+    forward-difference Jacobian carried by Broyden's update
+    (:func:`phugoid.core.flight_loops.trims`),
+    whose zero is the cost's minimum J = 0.
     """
     model = _model(model, condition, **model_options)
     V = model.V_ref if V is None else float(V)
@@ -130,13 +148,16 @@ def trim(model, condition=None, *, V=None, h=None, gamma: float = 0.0, turn_rate
     check_request(model, V=V, h=h, gamma=gamma, turn_rate=turn_rate, max_throttle=float(max_throttle))
     if on_max_throttle not in ("raise", "warn"):
         raise ModelError(f"on_max_throttle must be 'raise' or 'warn', got {on_max_throttle!r}")
+    if backend not in BACKENDS:
+        raise ModelError(f"unknown backend {backend!r}; expected one of {', '.join(BACKENDS)}")
     try:
         if turn_rate != 0.0:
             point = trim_turn(model, V, h, gamma, turn_rate, controls=controls, weights=weights, tol=tol,
                               max_nfev=max_nfev, guess=guess or {}, coordination=coordination,
                               alpha_limits=alpha_limits)
         else:
-            point = _trim_straight(model, V, h, gamma, controls, weights, tol, max_nfev, guess or {}, alpha_limits)
+            point = _trim_straight(model, V, h, gamma, controls, weights, tol, max_nfev, guess or {}, alpha_limits,
+                                   float(max_throttle), backend)
     except PhugoidError:
         raise
     except (ArithmeticError, ValueError) as exc:    # overflow or 0/0 in the equations at this request
@@ -146,7 +167,8 @@ def trim(model, condition=None, *, V=None, h=None, gamma: float = 0.0, turn_rate
     return check_throttle(point, max_throttle, on_max_throttle)
 
 
-def _trim_straight(model, V, h, gamma, controls, weights, tol, max_nfev, guess, alpha_limits):
+def _trim_straight(model, V, h, gamma, controls, weights, tol, max_nfev, guess, alpha_limits, max_throttle,
+                   backend):
     free_c = free_controls(model, controls, ("elevator", "throttle"))
     names = ("alpha",) + free_c
     lon_inputs = model.inputs_for("hybrid")
@@ -156,15 +178,6 @@ def _trim_straight(model, V, h, gamma, controls, weights, tol, max_nfev, guess, 
                              f"{', '.join(lon_inputs)}")
     ha = _alt(model, h)
     u_base = np.zeros(len(lon_inputs))
-    a0, t0 = initial_guess(model, V, h, gamma)
-    z0 = []
-    for n in names:
-        if n == "alpha":
-            z0.append(guess.get("alpha", a0))
-        elif n == "throttle":
-            z0.append(guess.get("throttle", t0))
-        else:
-            z0.append(guess.get(n, 0.0))
     for n, v in guess.items():
         if n in lon_inputs and n not in names:
             u_base[lon_inputs.index(n)] = v
@@ -175,6 +188,17 @@ def _trim_straight(model, V, h, gamma, controls, weights, tol, max_nfev, guess, 
     lims = [alpha_limits] + [model.control_limits.get(c, (-math.inf, math.inf)) for c in free_c]
     lo = np.array([l_[0] for l_ in lims], dtype=float)
     hi = np.array([l_[1] for l_ in lims], dtype=float)
+    kern, P, tab = None, None, None
+    if len(free_c) == 2:
+        kern, P, tab, _ = resolve(model, backend, 30)
+        if kern is None and backend == "auto":     # numba not loaded: the same Newton loop, uncompiled
+            kern, P, tab = python_kernels(model) or (None, None, None)
+    if kern is not None:
+        point = _newton(model, kern, P, tab, V, h, ha, gamma, names, guess, u_base, idx, w, lo, hi, tol, max_throttle)
+        if point is not None:
+            return point
+    a0, t0 = initial_guess(model, V, h, gamma)
+    z0 = [guess.get(n, a0 if n == "alpha" else (t0 if n == "throttle" else 0.0)) for n in names]
 
     def assemble(z):
         u = u_base.copy()
@@ -189,15 +213,41 @@ def _trim_straight(model, V, h, gamma, controls, weights, tol, max_nfev, guess, 
     sol = solve(fun, np.array(z0, float), lo, hi, max_nfev, scale)
     x, u = assemble(sol.x)
     res = fun(sol.x)
-    u_all = np.array([u[lon_inputs.index(n)] if n in lon_inputs else 0.0 for n in model.inputs])
     ctl = dict(zip(lon_inputs, u))
     converged = bool(np.all(np.abs(res) < tol))
-    kind = "level" if gamma == 0.0 else "climb"
-    point = TrimPoint(model=model, kind=kind, V=V, h=h, gamma=gamma, alpha=float(x[3]), beta=0.0,
-                      theta=float(x[3] + gamma), phi=0.0, turn_rate=0.0, p=0.0, q=0.0, r=0.0,
-                      inputs=model.inputs, u=u_all, residual=res, residual_names=("V_dot", "gamma_dot", "q_dot"),
-                      cost=float(res @ res), iterations=int(sol.nfev), converged=converged, free=names,
-                      n_z=_n_z(model, V, float(x[3]), ctl, h), warnings=validity_warnings(model, float(x[3]), V, h))
+    point = _point(model, V, h, gamma, float(x[3]), u, res, int(sol.nfev), converged, names, _n_z(model, V, float(x[3]),
+                                                                                                 ctl, h), max_throttle)
     if not converged:
         raise_not_converged(point, names, sol.x, lo, hi)
     return point
+
+
+def _point(model, V, h, gamma, alpha, u_lon, res, nfev, converged, names, n_z, max_throttle):
+    u_all = np.zeros(len(model.inputs))
+    u_all[model._input_index["lon"]] = u_lon
+    return TrimPoint(model=model, kind="level" if gamma == 0.0 else "climb", V=V, h=h, gamma=gamma, alpha=alpha,
+                     beta=0.0, theta=alpha + gamma, phi=0.0, turn_rate=0.0, p=0.0, q=0.0, r=0.0, inputs=model.inputs,
+                     u=u_all, residual=res, residual_names=_RESIDUALS, cost=float(res @ res), iterations=nfev,
+                     converged=converged, free=names, n_z=n_z, warnings=validity_warnings(model, alpha, V, h),
+                     max_throttle=max_throttle)
+
+
+_RESIDUALS = ("V_dot", "gamma_dot", "q_dot")
+#: Newton iterations of the compiled straight trim before the least-squares solver takes over
+NEWTON_ITERATIONS = 30
+
+
+def _newton(model, kern, P, tab, V, h, ha, gamma, names, guess, u_base, idx, w, lo, hi, tol, max_throttle):
+    """The trim by Newton's method on the kernel equations (compiled or not), or None when it does not converge."""
+    thr_lo, thr_hi = model.control_limits.get("throttle", (0.0, math.inf))
+    Z = np.array([[float(guess.get(n, 0.0)) for n in names]])
+    out, x, u = np.empty((1, 8)), np.empty((1, 4)), np.empty((1, u_base.size))
+    H = np.array([0.0 if ha is None else ha])
+    given = np.array([n in guess for n in names])
+    with np.errstate(all="ignore"):    # uncompiled: numpy scalars; a non-finite residual leaves it unconverged
+        kern["trims"](P, tab, np.array([V]), np.array([gamma]), ha is None, H, u_base, idx[0], idx[1], w.reshape(1, 3),
+                      lo, hi, tol, NEWTON_ITERATIONS, POLISH, True, float(thr_lo), float(thr_hi), given, Z, out, x, u)
+    if out[0, 4] == 0.0:
+        return None
+    return _point(model, V, h, gamma, float(Z[0, 0]), u[0], out[0, :3], int(out[0, 6]), True, names,
+                  float(out[0, 5]), max_throttle)

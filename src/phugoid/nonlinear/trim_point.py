@@ -171,7 +171,11 @@ class TrimPoint:
 
     def input_vector(self, form: str = "hybrid") -> np.ndarray:
         """The trim inputs in the order of ``model.inputs_for(form)``."""
-        return np.array([self.control(n) for n in self.model.inputs_for(form)])
+        model = self.model
+        names = model.inputs_for(form)
+        if self.inputs == model.inputs:
+            return self.u[model._input_index["full" if form == "full" else "lon"]]
+        return np.array([self.control(n) for n in names])
 
     def to_dict(self) -> dict:
         return {"aircraft": self.model.aircraft_name, "condition": self.model.condition_name, "kind": self.kind,

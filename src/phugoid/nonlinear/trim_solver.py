@@ -183,7 +183,8 @@ def check_throttle(point, max_throttle: float, on_max_throttle: str):
     :class:`TrimError` that says the throttle needed and the limit
     (``on_max_throttle="raise"``) or add a warning to the point (``"warn"``).
     """
-    point = replace(point, max_throttle=float(max_throttle))
+    if point.max_throttle != max_throttle:
+        point = replace(point, max_throttle=float(max_throttle))
     if "throttle" not in point.inputs or not point.over_max_throttle:
         return point
     model, thr = point.model, point.throttle

@@ -66,8 +66,10 @@ def add_arguments(p):
                      help="simulate the nonlinear equations of motion (trimmed at the condition) instead of the linear model")
     sim.add_argument("--method", default="RK45", choices=("RK45", "DOP853", "LSODA", "BDF", "Radau", "RK23", "RK4"),
                      help="integrator for --nonlinear (scipy solve_ivp methods, or fixed-step RK4; default RK45)")
-    sim.add_argument("--backend", choices=("auto", "numba", "numpy"), default="auto",
-                     help="recursion backend (default auto: numpy for one run)")
+    sim.add_argument("--backend", choices=("auto", "numba", "numpy"), default=None,
+                     help="numba or numpy: for a linear run the recursion (default numpy: one run per command "
+                          "does not pay numba's import and cache load, about 0.5 s), with --nonlinear the "
+                          "right-hand side and RK4 loop (default auto: numba for a long run when installed)")
 
 
 def _speed_factor(units):
@@ -204,7 +206,8 @@ def _time(args):
 def summary_lines(th, units):
     from phugoid.plotting._common import display_units  # pure python, no matplotlib import
 
-    rows = [f"{th.name}: {th.t.size} samples, 0 .. {th.t[-1]:g} s",
+    backend = getattr(th, "backend", "") or (th.meta or {}).get("backend", "")
+    rows = [f"{th.name}: {th.t.size} samples, 0 .. {th.t[-1]:g} s" + (f", backend {backend}" if backend else ""),
             f"  {'variable':<12} {'unit':<6} {'peak':>12} {'at [s]':>9} {'final':>12}"]
     for name in th.names:
         lab, f = display_units(th.unit(name), units)
@@ -254,10 +257,10 @@ def run(args) -> int:
             if axes == "lateral":
                 raise PhugoidError("--nonlinear simulates the longitudinal equations here; drop --axes lateral")
             th = simulate_nonlinear(ac, cond, t, inputs, method=args.method, x0=_x0(args, model) or None,
-                                    name=label + f", nonlinear {args.method}")
+                                    name=label + f", nonlinear {args.method}", backend=args.backend or "auto")
         else:
             th = simulate_linear(model, t, inputs, x0=_x0(args, model) or None, nz_x=nz_x,
-                                 gamma0=float(getattr(cond, "gamma0", 0.0) or 0.0), backend=args.backend,
+                                 gamma0=float(getattr(cond, "gamma0", 0.0) or 0.0), backend=args.backend or "numpy",
                                  name=label)
         bad = [n for n in th.names if not np.all(np.isfinite(th.get(n)))]
         if bad:

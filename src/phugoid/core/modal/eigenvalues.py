@@ -1,4 +1,4 @@
-"""Eigenvalues of a stack of 4x4 state matrices, by LAPACK or by a compiled Bairstow kernel.
+"""Eigenvalues of a stack of 4x4 state matrices: LAPACK, vectorised numpy, or a compiled Bairstow kernel.
 
 Plain functions on numpy arrays (one leading index per flight condition).
 :func:`eigvals4` returns the four eigenvalues of each matrix of a stack
@@ -6,22 +6,34 @@ Plain functions on numpy arrays (one leading index per flight condition).
 
 ``"numpy"``
     :func:`numpy.linalg.eigvals` on the stack (LAPACK ``dgeev``), about
-    2.3 us per matrix.
+    2-3 us per matrix.
+``"poly"``
+    Vectorised numpy (:mod:`phugoid.core.modal.poly`): the characteristic
+    polynomial by principal minors and Bairstow's iteration for a real
+    quadratic factor, all matrices of a chunk of :data:`POLY_CHUNK` at once,
+    about 0.3 us per longitudinal state matrix and 0.7 us per lateral one
+    (more iterations); a matrix whose roots it cannot vouch
+    for (rounding estimate above 1e-11 or iteration error above 1e-13 of the
+    largest root: clustered or repeated roots, nearly defective matrices, no
+    convergence) goes to LAPACK.  No compiled code.
 ``"numba"``
     A compiled loop: the characteristic polynomial by the Faddeev-LeVerrier
     recursion (:func:`charpoly4`), then Bairstow's method for a real
     quadratic factor, started from the classical approximate factorisation of
-    the quartic into its slow and fast pairs; about 0.2-0.4 us per matrix.  A
-    real quadratic factor gives either an exactly conjugate pair or two
-    exactly real roots, as LAPACK does, so the pair/real split of
-    :func:`phugoid.linear.modes.find_modes` carries over.  Matrices for which
-    the iteration does not converge are handed to LAPACK.  Relative agreement
-    with LAPACK is about 1e-13 on the aircraft matrices of the built-in
-    library (``tests/test_sweep.py``).
+    the quartic into its slow and fast pairs; about 0.2-0.4 us per matrix,
+    after numba's import (0.15-0.3 s, about 50 MiB) and the load of the
+    kernel from numba's on-disk cache.  Matrices for which the iteration does
+    not converge are handed to LAPACK.
 ``"auto"``
-    numba when it is installed and the stack has at least
-    :data:`NUMBA_MIN_POINTS` matrices (the compiled kernel is cached on disk;
-    a small stack never pays numba's import and cache-load time), else numpy.
+    ``"numpy"`` below :data:`POLY_MIN_POINTS` matrices (one LAPACK call is
+    then cheaper than the fixed cost of the vectorised steps), ``"poly"``
+    from there.  numba is never imported.
+
+With ``"poly"`` and ``"numba"`` a real quadratic factor gives either an
+exactly conjugate pair or two exactly real roots, as LAPACK does, so the
+pair/real split of :func:`phugoid.linear.modes.find_modes` carries over;
+relative agreement with LAPACK is about 1e-14 on the aircraft matrices of the
+built-in library (``tests/test_speed_sweep.py``, ``tests/test_sweep.py``).
 
 The single-matrix kernel ``_eig_one`` is shared with the one-pass
 eigenvalue-and-naming kernel of :mod:`phugoid.core.modal.fused`.
@@ -44,12 +56,16 @@ import math
 import sys
 
 import numpy as np
+from phugoid.core.modal import poly
 from phugoid.errors import DataError
 
-__all__ = ["eigvals4", "charpoly4", "NUMBA_MIN_POINTS", "numba_available", "numba_compile"]
+__all__ = ["eigvals4", "charpoly4", "POLY_MIN_POINTS", "POLY_CHUNK", "numba_available", "numba_compile"]
 
-#: Stacks at least this large use numba with ``backend="auto"`` (when installed).
-NUMBA_MIN_POINTS = 2000
+#: Stacks at least this large use the vectorised ``"poly"`` path with ``backend="auto"`` (smaller: LAPACK
+#: in :func:`eigvals4`, the scalar path in :func:`phugoid.core.modal.fused.modes4`).
+POLY_MIN_POINTS = 16
+#: Matrices per vectorised pass of the ``"poly"`` path (bounds its work arrays to a few MiB).
+POLY_CHUNK = 4096
 
 _KERNEL = None
 _COMPILED = {}
@@ -263,44 +279,52 @@ def eigvals4(A, *, backend: str = "auto") -> np.ndarray:
     ----------
     A : array_like, shape (..., 4, 4)
         State matrices [1/s in consistent units].
-    backend : {"auto", "numba", "numpy"}
+    backend : {"auto", "poly", "numpy", "numba"}
         See the module docstring.
 
     Returns
     -------
     ndarray of complex, shape (..., 4)
-        Eigenvalues [1/s].  With the numba backend each conjugate pair is
-        stored positive imaginary part first, and a real root has an
-        imaginary part of exactly 0.
+        Eigenvalues [1/s].  With the ``"poly"`` and ``"numba"`` backends each
+        conjugate pair is stored positive imaginary part first, a real root
+        has an imaginary part of exactly 0, and a matrix with a non-finite
+        entry gets ``nan`` eigenvalues (``"numpy"`` passes it to LAPACK, which
+        refuses it).
     """
 
     A = np.asarray(A, dtype=float)
-    if A.shape[-2:] != (4, 4):
+    if A.ndim < 2 or A.shape[-2:] != (4, 4):
         raise DataError(f"eigvals4 needs matrices of shape (..., 4, 4), got {A.shape}")
-    if backend not in ("auto", "numba", "numpy"):
-        raise DataError(f"unknown eigenvalue backend {backend!r}; expected 'auto', 'numba' or 'numpy'")
+    if backend not in ("auto", "poly", "numba", "numpy"):
+        raise DataError(f"unknown eigenvalue backend {backend!r}; expected 'auto', 'poly', 'numba' or 'numpy'")
     lead = A.shape[:-2]
     flat = A.reshape(-1, 4, 4)
-    use_numba = backend == "numba" or (backend == "auto" and flat.shape[0] >= NUMBA_MIN_POINTS
-                                       and numba_available())
-    if not use_numba or flat.shape[0] == 0:
-        return np.linalg.eigvals(A) if flat.shape[0] else np.zeros(lead + (4,), complex)
-    try:
-        kern = _numba_kernel()
-    except ImportError as exc:
-        if backend == "numba":
-            raise DataError("backend 'numba' needs numba: pip install 'phugoid[fast]'") from exc
+    N = flat.shape[0]
+    if N == 0:
+        return np.zeros(lead + (4,), complex)
+    if backend == "numpy" or (backend == "auto" and N < POLY_MIN_POINTS):
         return np.linalg.eigvals(A)
-    flat = np.ascontiguousarray(flat)
-    out = np.zeros((flat.shape[0], 4), dtype=complex)
-    ok = np.zeros(flat.shape[0], dtype=np.bool_)
-    kern(flat, out, ok)
-    bad = ~ok
-    if np.any(bad):
-        good_rows = np.isfinite(flat[bad]).all(axis=(1, 2))
-        idx = np.flatnonzero(bad)
-        if np.any(good_rows):
-            out[idx[good_rows]] = np.linalg.eigvals(flat[idx[good_rows]])
-        out[idx[~good_rows]] = np.nan
+    if backend == "numba":
+        try:
+            kern = _numba_kernel()
+        except ImportError as exc:
+            raise DataError("backend 'numba' needs numba: pip install 'phugoid[fast]'") from exc
+        flat = np.ascontiguousarray(flat)
+        out = np.zeros((N, 4), dtype=complex)
+        ok = np.zeros(N, dtype=np.bool_)
+        kern(flat, out, ok)
+        bad = ~ok
+        if np.any(bad):
+            good_rows = np.isfinite(flat[bad]).all(axis=(1, 2))
+            idx = np.flatnonzero(bad)
+            if np.any(good_rows):
+                out[idx[good_rows]] = np.linalg.eigvals(flat[idx[good_rows]])
+            out[idx[~good_rows]] = np.nan
+        return out.reshape(lead + (4,))
+    out = np.empty((N, 4), dtype=complex)
+    for s0 in range(0, N, POLY_CHUNK):
+        sl = slice(s0, min(N, s0 + POLY_CHUNK))
+        x, y, _ = poly.roots_of(poly.stack_entries(flat[sl]), sl.stop - s0)
+        out.real[sl] = x.T
+        out.imag[sl] = y.T
     return out.reshape(lead + (4,))
-

@@ -2,12 +2,36 @@
 
 Plain functions on numpy arrays (one leading index per flight condition), used
 by :mod:`phugoid.envelope.sweep` to analyse a whole flight envelope at once.
-With the numba backend one compiled loop takes each matrix through the
-Bairstow eigenvalue kernel of :mod:`phugoid.core.modal.eigenvalues`, the
-naming rules of :mod:`phugoid.core.modal.naming` (the codes are written as
-their integer values) and, where the naming needs them, the eigenvectors from
-the adjugate of A - lambda I; with numpy, :func:`eigvals4` then
-:func:`classify_longitudinal` / :func:`classify_lateral`.
+Which path runs (``backend``):
+
+``"auto"`` (the default)
+    Fewer than :data:`~phugoid.core.modal.eigenvalues.POLY_MIN_POINTS`
+    matrices: matrix by matrix in Python floats, the algorithms of
+    ``"poly"`` transcribed to scalars (:mod:`phugoid.core.modal.scalar`) and
+    the naming rules of :func:`~phugoid.core.modal.naming.classify_one`, so
+    no array overhead; LAPACK (:func:`numpy.linalg.eig`) for a matrix the
+    polynomial route does not vouch for.  More: ``"poly"``.
+``"poly"``
+    Vectorised numpy in chunks of :data:`~phugoid.core.modal.eigenvalues.POLY_CHUNK`
+    matrices: eigenvalues by :mod:`phugoid.core.modal.poly` (characteristic
+    polynomial and Bairstow, LAPACK for the matrices it does not trust), then
+    the same classifiers with the eigenvectors they need from the adjugate of
+    A - lambda I (:mod:`phugoid.core.modal.adjugate`; LAPACK's for the
+    matrices whose eigenvalues came from LAPACK), in the layout (4, n)
+    (:func:`modes_of`, which the sweep calls directly on each chunk's matrix
+    entries).  No compiled code, so no numba import, compile or cache load.
+``"numpy"``
+    :func:`eigvals4` by LAPACK, then the classifiers with LAPACK eigenvectors.
+``"numba"``
+    One compiled loop takes each matrix through the Bairstow eigenvalue kernel
+    of :mod:`phugoid.core.modal.eigenvalues`, the naming rules of
+    :mod:`phugoid.core.modal.naming` (the codes are written as their integer
+    values) and, where the naming needs them, the eigenvectors from the
+    adjugate of A - lambda I.
+
+Every path gives the same mode codes, and eigenvalues equal to LAPACK's to
+about 1e-13 of the largest, 1e-15 on aircraft matrices (``tests/test_speed_sweep.py``,
+``tests/test_sweep.py``).
 
 Notes
 -----
@@ -20,12 +44,16 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from phugoid.core.modal.eigenvalues import (NUMBA_MIN_POINTS, _eig_one, eigvals4, numba_available,
-                                            numba_compile)
-from phugoid.core.modal.naming import APERIODIC, classify_lateral, classify_longitudinal
+from phugoid.core.modal import poly
+from phugoid.core.modal.adjugate import adjugate_vectors
+from phugoid.core.modal.expand import pattern_of
+from phugoid.core.modal.eigenvalues import POLY_CHUNK, POLY_MIN_POINTS, _eig_one, eigvals4, numba_compile
+from phugoid.core.modal.scalar import adjugate_vector_one, eig_one
+from phugoid.core.modal.naming import (APERIODIC, classify_lateral, classify_longitudinal, classify_one,
+                                       codes_lateral, codes_longitudinal, lapack_vector)
 from phugoid.errors import DataError
 
-__all__ = ["modes4"]
+__all__ = ["modes4", "modes_of", "modes_one"]
 
 _MODES_KERNEL = None
 
@@ -181,6 +209,121 @@ def _numba_modes_kernel():
     return _MODES_KERNEL
 
 
+def _modes_numba(A, V, axis, classify):
+    kern = _numba_modes_kernel()
+    lam = np.zeros((A.shape[0], 4), dtype=complex)
+    codes = np.zeros((A.shape[0], 4), dtype=np.int8)
+    ok = np.zeros(A.shape[0], dtype=np.bool_)
+    kern(A, V, 0 if axis == "longitudinal" else 1, lam, codes, ok)
+    bad = np.flatnonzero(~ok)
+    if bad.size:
+        fin = np.isfinite(A[bad]).all(axis=(1, 2))
+        good = bad[fin]
+        if good.size:
+            lam[good] = np.linalg.eigvals(A[good])
+            codes[good] = classify(A[good], lam[good], V[good])
+        lam[bad[~fin]] = np.nan
+        codes[bad[~fin]] = APERIODIC
+    return lam, codes
+
+
+def _modes_scalar(A, V, axis):
+    """Matrix by matrix in Python floats (:func:`modes_one`)."""
+    lam, codes = [], []
+    for a, V0 in zip(A.reshape(A.shape[0], 16).tolist(), V.tolist()):
+        w, c = modes_one(a, V0, axis)
+        lam.append(w)
+        codes.append(c)
+    return np.array(lam, dtype=complex), np.array(codes, dtype=np.int8)
+
+
+def _modes_poly(A, V, axis, chunk=POLY_CHUNK):
+    N = A.shape[0]
+    lam = np.empty((N, 4), dtype=complex)
+    codes = np.empty((N, 4), dtype=np.int8)
+    for s0 in range(0, N, chunk):
+        sl = slice(s0, min(N, s0 + chunk))
+        x, y, c = modes_of(poly.stack_entries(A[sl]), sl.stop - s0, V[sl], axis)
+        lam.real[sl] = x.T
+        lam.imag[sl] = y.T
+        codes[sl] = c.T
+    return lam, codes
+
+
+def modes_of(ents, n, V, axis):
+    """Eigenvalues and mode codes of n matrices given as entries, by the ``"poly"`` path.
+
+    Parameters
+    ----------
+    ents : list of 16
+        Matrix entries, position 4 i + j = entry (i, j): None (zero in every
+        matrix), a float (the same in every matrix) or an array (n,)
+        (:func:`phugoid.core.modal.poly.sparse_entries`) [SI].
+    n : int
+        Number of matrices.
+    V : array_like, shape (n,) or scalar
+        Airspeed [m/s].
+    axis : {"longitudinal", "lateral"}
+
+    Returns
+    -------
+    x, y : ndarray, shape (4, n)
+        Real and imaginary parts of the eigenvalues [1/s].
+    codes : ndarray of int8, shape (4, n)
+        Non-finite matrices: ``nan`` eigenvalues, code ``APERIODIC``.
+    """
+    pattern = pattern_of(ents)
+    V = np.broadcast_to(np.asarray(V, dtype=float), (n,))
+    x, y, lapack = poly.roots_of(ents, n, pattern)
+    rules = codes_longitudinal if axis == "longitudinal" else codes_lateral
+    need = (0, 1) if axis == "longitudinal" else (0, 1, 2)             # the components the rules read
+    trusted = None
+    if lapack.size:
+        trusted = np.ones(n, dtype=bool)
+        trusted[lapack] = False
+
+    def vectors(cols, lam_cols):
+        if trusted is None or trusted[cols].all():
+            return adjugate_vectors(ents, lam_cols, need, cols, pattern)
+        out = np.empty((cols.size, 4), dtype=complex)
+        t = trusted[cols]
+        out[t] = adjugate_vectors(ents, lam_cols[t], need, cols[t], pattern)
+        A = poly.matrices(ents, n, cols[~t])
+        w, vecs = np.linalg.eig(A)
+        j = np.argmin(np.abs(w - lam_cols[~t][:, None]), axis=-1)
+        out[~t] = vecs[np.arange(A.shape[0]), :, j]
+        return out
+
+    if lapack.size and not np.isfinite(x[:, lapack]).all():
+        fin = np.flatnonzero(np.isfinite(x).all(axis=0))
+        codes = np.full((4, n), APERIODIC, dtype=np.int8)
+        codes[:, fin] = rules(x[:, fin], y[:, fin], V[fin], lambda c, l: vectors(fin[c], l))
+        return x, y, codes
+    return x, y, rules(x, y, V, vectors)
+
+
+def modes_one(a, V0, axis):
+    """Eigenvalues and codes of one matrix (16 floats, row by row) in Python floats; LAPACK if needed.
+
+    Returns
+    -------
+    lam : list of 4 complex
+    codes : list of 4 int
+    """
+    if not all(map(math.isfinite, a)):
+        return [complex(math.nan, math.nan)] * 4, [APERIODIC] * 4
+    need = (0, 1) if axis == "longitudinal" else (0, 1, 2)             # the components the rules read
+    w = eig_one(a)
+    if w is None:
+        ww, vv = np.linalg.eig(np.array(a).reshape(4, 4))
+        w = [complex(z) for z in ww.tolist()]
+        vector = lapack_vector(w, vv.tolist())
+    else:
+        def vector(k):
+            return adjugate_vector_one(a, w[k], need)
+    return w, classify_one(w, vector, V0, axis)
+
+
 def modes4(A, V0, *, axis: str, backend: str = "auto"):
     """Eigenvalues and mode codes of a stack of 4x4 models in one pass.
 
@@ -192,53 +335,45 @@ def modes4(A, V0, *, axis: str, backend: str = "auto"):
     V0 : array_like, shape (N,)
         Airspeed [m/s].
     axis : {"longitudinal", "lateral"}
-    backend : {"auto", "numba", "numpy"}
-        ``"numba"``: one compiled loop (eigenvalues by Bairstow, naming, and
-        the eigenvectors the naming needs from the adjugate of A - lambda I);
-        ``"numpy"``: :func:`eigvals4` then :func:`classify_longitudinal` /
-        :func:`classify_lateral` (LAPACK eigenvectors); ``"auto"`` as in
-        :func:`eigvals4`.
+    backend : {"auto", "poly", "numpy", "numba"}
+        See the module docstring: ``"auto"`` is LAPACK below
+        :data:`~phugoid.core.modal.eigenvalues.POLY_MIN_POINTS` matrices and
+        ``"poly"`` (vectorised numpy) from there; ``"numba"`` one compiled
+        loop; ``"numpy"`` LAPACK values and vectors.
 
     Returns
     -------
     lam : ndarray of complex, shape (N, 4)
-        Eigenvalues [1/s].
+        Eigenvalues [1/s]; each conjugate pair exactly conjugate, a real root
+        exactly real.  With ``"auto"``, ``"poly"`` and ``"numba"`` a matrix
+        with a non-finite entry gets ``nan`` eigenvalues (code ``APERIODIC``);
+        ``"numpy"`` passes it to LAPACK, which refuses it.
     codes : ndarray of int8, shape (N, 4)
         Mode codes (:data:`CODE_NAMES`).
     """
 
     if axis not in ("longitudinal", "lateral"):
         raise DataError(f"axis must be 'longitudinal' or 'lateral', got {axis!r}")
+    if backend not in ("auto", "poly", "numba", "numpy"):
+        raise DataError(f"unknown eigenvalue backend {backend!r}; expected 'auto', 'poly', 'numba' or 'numpy'")
     A = np.ascontiguousarray(A, dtype=float)
     if A.ndim != 3 or A.shape[1:] != (4, 4):
         raise DataError(f"modes4 needs matrices of shape (N, 4, 4), got {A.shape}")
-    V = np.ascontiguousarray(np.broadcast_to(np.asarray(V0, dtype=float), (A.shape[0],)))
-    use_numba = backend == "numba" or (backend == "auto" and A.shape[0] >= NUMBA_MIN_POINTS
-                                       and numba_available())
+    N = A.shape[0]
+    V = np.asarray(V0, dtype=float)
+    if V.shape != (N,):
+        V = np.ascontiguousarray(np.broadcast_to(V, (N,)))
     classify = classify_longitudinal if axis == "longitudinal" else classify_lateral
-    if backend not in ("auto", "numba", "numpy"):
-        raise DataError(f"unknown eigenvalue backend {backend!r}; expected 'auto', 'numba' or 'numpy'")
-    if use_numba and A.shape[0]:
+    if N == 0:
+        return np.zeros((0, 4), dtype=complex), np.zeros((0, 4), dtype=np.int8)
+    if backend == "numba":
         try:
-            kern = _numba_modes_kernel()
+            return _modes_numba(A, V, axis, classify)
         except ImportError as exc:
-            if backend == "numba":
-                raise DataError("backend 'numba' needs numba: pip install 'phugoid[fast]'") from exc
-            kern = None
-        if kern is not None:
-            lam = np.zeros((A.shape[0], 4), dtype=complex)
-            codes = np.zeros((A.shape[0], 4), dtype=np.int8)
-            ok = np.zeros(A.shape[0], dtype=np.bool_)
-            kern(A, V, 0 if axis == "longitudinal" else 1, lam, codes, ok)
-            bad = np.flatnonzero(~ok)
-            if bad.size:
-                fin = np.isfinite(A[bad]).all(axis=(1, 2))
-                good = bad[fin]
-                if good.size:
-                    lam[good] = np.linalg.eigvals(A[good])
-                    codes[good] = classify(A[good], lam[good], V[good])
-                lam[bad[~fin]] = np.nan
-                codes[bad[~fin]] = APERIODIC
-            return lam, codes
-    lam = eigvals4(A, backend="numpy")
-    return lam, classify(A, lam, V)
+            raise DataError("backend 'numba' needs numba: pip install 'phugoid[fast]'") from exc
+    if backend == "numpy":
+        lam = eigvals4(A, backend="numpy")
+        return lam, classify(A, lam, V)
+    if backend == "auto" and N < POLY_MIN_POINTS:
+        return _modes_scalar(A, V, axis)
+    return _modes_poly(A, V, axis)
