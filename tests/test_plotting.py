@@ -47,7 +47,7 @@ def _visible_axes(fig):
 
 
 def test_time_history_grid_like_the_747_study(th747):
-    fig = time_history_plot(th747)
+    fig = time_history_plot(th747, decimate_to=None)       # every sample (the default decimates: below)
     axes = _visible_axes(fig)
     assert len(axes) == 4
     ylabels = [ax.get_ylabel() for ax in axes]
@@ -59,7 +59,7 @@ def test_time_history_grid_like_the_747_study(th747):
     # angles are drawn in degrees
     np.testing.assert_allclose(axes[0].get_lines()[0].get_ydata(), np.degrees(th747["alpha"]))
     np.testing.assert_allclose(axes[3].get_lines()[0].get_ydata(), np.degrees(th747["elevator"]))
-    imp = time_history_plot(th747, units="imperial")
+    imp = time_history_plot(th747, units="imperial", decimate_to=None)
     assert _visible_axes(imp)[1].get_ylabel() == "Axial speed change u [ft/s]"
     np.testing.assert_allclose(_visible_axes(imp)[1].get_lines()[0].get_ydata(), th747["u"] / 0.3048)
 
@@ -184,3 +184,58 @@ def test_cli_simulate_plot(tmp_path):
     png = tmp_path / "response.png"
     assert main(["simulate", "boeing747", "-c", "cruise_high", "--maneuver", "b747-study-4", "--plot", str(png)]) == 0
     assert png.stat().st_size > 1000
+
+
+def test_decimate_keeps_each_columns_extremes_and_draws_the_same_line():
+    """M4 decimation (Jugel et al. 2014): per interval the first, last, smallest and largest sample,
+    in order; the decimated 12,001-sample line differs from the full one only by antialiasing."""
+    import io
+
+    from matplotlib.figure import Figure
+    from PIL import Image
+
+    from phugoid.plotting._common import decimate
+
+    rng = np.random.default_rng(1)
+    t = np.linspace(0.0, 300.0, 12001)
+    y = np.sin(t / 7) + 0.3 * np.sin(3.1 * t) + np.where(rng.random(t.size) < 0.002, rng.normal(0, 2, t.size), 0)
+    td, yd = decimate(t, y, 1024)
+    assert 2 * 1024 <= td.size <= 4 * 1024
+    idx = np.searchsorted(t, td)
+    assert np.all(np.diff(idx) > 0) and np.array_equal(t[idx], td) and np.array_equal(y[idx], yd)
+    edges = np.linspace(t[0], t[-1], 1025)
+    for k in range(0, 1024, 37):        # every 37th interval: its extremes and ends are kept
+        sel = (t >= edges[k]) & (t < edges[k + 1])
+        kept = (td >= edges[k]) & (td < edges[k + 1])
+        assert yd[kept].min() == y[sel].min() and yd[kept].max() == y[sel].max()
+        assert td[kept][0] == t[sel][0] and td[kept][-1] == t[sel][-1]
+    short_t, short_y = decimate(t[:3000], y[:3000], 1024)   # fewer than 4 samples a column: unchanged
+    assert short_t.size == 3000
+    assert decimate(t, y, None)[0].size == t.size
+
+    def pixels(tt, yy):
+        fig = Figure(figsize=(4.2, 2.7))
+        ax = fig.add_subplot()
+        ax.plot(tt, yy, lw=1.2)
+        ax.set_xlim(0, 300)
+        ax.set_ylim(-4, 4)
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=90)
+        return np.asarray(Image.open(buf).convert("RGB"), dtype=float)
+
+    rms = np.sqrt(np.mean((pixels(t, y) - pixels(td, yd)) ** 2))
+    assert rms < 4.0, rms
+
+
+def test_overlay_plot_decimates_long_lines_only_in_view(b747):
+    t, de = I.b747_study_maneuver("b747-study-1")
+    th = simulate_linear(b747, t, {"elevator": de})
+    full = overlay_plot([th], ["alpha"], decimate_to=None)
+    dec = overlay_plot([th], ["alpha"])
+    n_full = len(_visible_axes(full)[0].get_lines()[0].get_xdata())
+    n_dec = len(_visible_axes(dec)[0].get_lines()[0].get_xdata())
+    assert n_full == t.size and n_dec < n_full
+    zoom = overlay_plot([th], ["alpha"], t_range=(0.0, 20.0))       # a zoomed panel keeps its detail
+    x = _visible_axes(zoom)[0].get_lines()[0].get_xdata()
+    assert x.min() <= 0.0 and 20.0 <= x.max() < 21.0
+    assert np.array_equal(x, t[: x.size])

@@ -49,17 +49,17 @@ def dumps(obj) -> str:
 
 
 def save_figure(fig, path, *, fmt=None):
-    """Save a matplotlib figure to ``path`` (a temporary file of :class:`phugoid.io.outputs.OutputFiles`)."""
+    """Save a matplotlib figure to ``path`` (a temporary file of :class:`phugoid.io.outputs.OutputFiles`).
+
+    The figures of :mod:`phugoid.plotting` are made without pyplot, so there
+    is nothing to close (and pyplot, with its backend, is not imported).
+    """
     try:
         fig.savefig(path, dpi=110, format=fmt)
     except OSError as exc:
         raise PhugoidError(f"cannot write {path}: {exc.strerror or exc}") from None
     except ValueError as exc:
         raise PhugoidError(f"cannot save figure {path}: {exc}") from None
-    finally:
-        import matplotlib.pyplot as plt
-
-        plt.close(fig)
 
 
 def figure_format(path) -> str:

@@ -5,6 +5,13 @@ matplotlib is imported only when a function here is called (``pip install
 built without pyplot, so it works with any backend or none; save it with
 ``fig.savefig("name.png")``.  Angles are shown in degrees and every axis
 carries its unit.
+
+The figures are laid out once, when they are made, from the sizes of their
+labels (:mod:`phugoid.plotting._layout`), so that saving draws them once; a
+figure changed afterwards can be laid out again with
+``fig.set_layout_engine("constrained")``.  :mod:`phugoid.plotting.pool` draws
+many figures to PNG or SVG bytes, in worker processes where that helps (the
+report's figures).
 """
 from __future__ import annotations
 

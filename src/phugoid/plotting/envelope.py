@@ -12,7 +12,8 @@ import numpy as np
 
 from phugoid.errors import PhugoidError
 from phugoid.units import FT
-from phugoid.plotting._common import new_figure
+from phugoid.plotting._common import template_figure
+from phugoid.plotting._layout import fit_grid
 from phugoid.qualities import limits
 
 __all__ = ["envelope_plot", "cap_chart", "dutch_roll_chart", "ENVELOPE_MODES"]
@@ -105,6 +106,7 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
     the tabulated conditions (interpolated sweeps) or the condition whose
     derivatives are held.  Points where the mode does not exist (a phugoid
     split into real roots) are left as gaps and marked ``x`` on the Mach axis.
+    One legend, in the first panel (the colours are the same in every panel).
     """
 
     if mode not in _PRETTY:
@@ -129,12 +131,9 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
             bands = limits(qmode, aircraft_class=cls, category=cat, cap_form=cap_form)
         except PhugoidError:
             bands = {}
-    fig = new_figure(figsize=figsize or (max(5.0 * len(panels), 7.0), 4.3))
-    try:
-        fig.get_layout_engine().set(rect=(0.0, 0.05, 1.0, 0.95))
-    except (AttributeError, TypeError):  # pragma: no cover - old matplotlib
-        pass
-    axes = fig.subplots(1, len(panels), squeeze=False)[0]
+    fig, axes = template_figure("envelope_plot", figsize=figsize or (max(5.0 * len(panels), 7.0), 4.3),
+                                ncols=len(panels))
+    axes = axes[0]
     mach_all = np.concatenate([r.mach for r in res_list])
     xlim = (float(np.min(mach_all)), float(np.max(mach_all)))
     if xlim[0] == xlim[1]:
@@ -208,7 +207,8 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
             ax.set_ylim(ymin, ymax)
         if crit in bands:
             _draw_levels(ax, bands[crit], xlim=ax.get_xlim())
-        ax.legend(fontsize=7, loc="best", title="altitude" if len(res_list) == 1 else None, title_fontsize=7)
+    # one legend (the colours are the same in every panel)
+    axes[0].legend(fontsize=7, loc="best", title="altitude" if len(res_list) == 1 else None, title_fontsize=7)
     notes = []
     if cls and cat:
         notes.append(f"MIL-F-8785C class {cls}, category {cat}")
@@ -225,7 +225,8 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
         notes.append("x: mode absent (split into real roots)")
     fig.suptitle(title if title is not None else
                  f"{first.aircraft}: {_PRETTY[mode].lower()} over the envelope", fontsize=11)
-    fig.text(0.5, 0.01, "; ".join(notes), ha="center", va="bottom", fontsize=7, color="0.3", wrap=True)
+    note = fig.text(0.5, 0.01, "; ".join(notes), ha="center", va="bottom", fontsize=7, color="0.3", wrap=True)
+    fit_grid(fig, axes, bottom_note=note)
     return fig
 
 
@@ -262,8 +263,7 @@ def cap_chart(points, *, aircraft_class: str, category: str, cap_form: str = "87
     if not pts:
         raise PhugoidError("no short-period point with n/alpha to draw")
     bands = limits("short_period", aircraft_class=aircraft_class, category=category, cap_form=cap_form)
-    fig = new_figure(figsize=figsize or (6.0, 4.6))
-    ax = fig.subplots()
+    fig, ((ax,),) = template_figure("cap_chart", figsize=figsize or (6.0, 4.6))
     na = np.array([p[1] for p in pts])
     lo_x, hi_x = min(1.0, na.min() / 2), max(100.0, na.max() * 2)
     x = np.geomspace(lo_x, hi_x, 200)
@@ -293,6 +293,7 @@ def cap_chart(points, *, aircraft_class: str, category: str, cap_form: str = "87
     ax.legend(fontsize=7, loc="upper left")
     fig.suptitle(title or f"Short-period frequency, MIL-F-8785C 3.2.2.1.1 (class {aircraft_class}, "
                           f"category {category})", fontsize=10)
+    fit_grid(fig, [[ax]])
     return fig
 
 
@@ -325,8 +326,7 @@ def dutch_roll_chart(points, *, aircraft_class: str, category: str, title: str |
     if not pts:
         raise PhugoidError("no dutch-roll point to draw")
     bands = limits("dutch_roll", aircraft_class=aircraft_class, category=category)
-    fig = new_figure(figsize=figsize or (6.0, 4.6))
-    ax = fig.subplots()
+    fig, ((ax,),) = template_figure("dutch_roll_chart", figsize=figsize or (6.0, 4.6))
     ws = np.array([p[1] for p in pts])
     zs = np.array([p[2] for p in pts])
     x = np.linspace(0.05, max(6.0, ws.max() * 1.3), 300)
@@ -354,4 +354,5 @@ def dutch_roll_chart(points, *, aircraft_class: str, category: str, title: str |
     ax.legend(fontsize=7, loc="upper right")
     fig.suptitle(title or f"Dutch roll, MIL-F-8785C 3.3.1.1 Table VI (class {aircraft_class}, "
                           f"category {category})", fontsize=10)
+    fit_grid(fig, [[ax]])
     return fig

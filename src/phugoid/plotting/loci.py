@@ -5,6 +5,7 @@ import numpy as np
 
 from phugoid.errors import PhugoidError
 from phugoid.plotting._common import new_figure
+from phugoid.plotting._layout import fit_grid
 
 
 def loci_plot(study, *, modes=None, figsize=(11.0, 4.0)):
@@ -52,4 +53,5 @@ def loci_plot(study, *, modes=None, figsize=(11.0, 4.0)):
         ax.grid(True, alpha=0.4)
     ax_s.legend(fontsize=8)
     fig.suptitle(f"{study.name}: eigenvalue loci ({study.axes})")
+    fit_grid(fig, [[ax_s, ax_w, ax_z]])
     return fig

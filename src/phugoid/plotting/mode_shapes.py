@@ -88,7 +88,8 @@ def mode_shape_plot(modes, *, names=None, title: str | None = None, figsize=None
     if not chosen:
         raise PhugoidError("no oscillatory mode to draw")
     n = len(chosen)
-    fig = new_figure(figsize=figsize or (max(3.9 * n, 5.6), 4.3))
+    # polar axes with their legends below: constrained layout (drawn twice when saved; not in the report)
+    fig = new_figure(figsize=figsize or (max(3.9 * n, 5.6), 4.3), layout="constrained")
     axes = fig.subplots(1, n, subplot_kw={"projection": "polar"}, squeeze=False)[0]
     for ax, mode in zip(axes, chosen):
         comps = [(k, v) for k, v in scaled_components(mode, V0) if abs(v) >= min_fraction]

@@ -6,7 +6,8 @@ import math
 import numpy as np
 
 from phugoid.errors import PhugoidError
-from phugoid.plotting._common import new_figure
+from phugoid.plotting._common import template_figure
+from phugoid.plotting._layout import fit_grid, text_size
 from phugoid.linear.model import LinearModel
 from phugoid.linear.modes import find_modes
 
@@ -58,6 +59,54 @@ def _draw_grid(ax, xlim, ylim, zetas, wns):
     if wns:
         ax.text(0.99, 0.01, "arcs: ωn [rad/s]", transform=ax.transAxes, fontsize=7, color="0.35",
                 ha="right", va="bottom")
+
+
+def _place_labels(ax, labelled, points, *, offset=8.0, marker=6.0, pad=2.5):
+    """Put each mode label beside its pole: inside the axes, off the other labels and poles.
+
+    For each label, in order, the first of the four corners around its pole
+    (up-right first, as matplotlib's ``xytext=(8, 8)``; then up-left,
+    down-right, down-left; then those corners slid inside the axes) whose
+    box stays in the axes, overlaps no label placed before and covers no
+    pole marker; failing that, the candidate with the least overlap.
+    Positions in points [pt] from the axes' lower-left corner.
+    """
+    box = ax.get_position()
+    W, H = (float(v) * 72 for v in ax.get_figure(root=True).get_size_inches())
+    aw, ah = box.width * W, box.height * H
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+
+    def to_pt(x, y):
+        return (x - x0) / (x1 - x0) * aw, (y - y0) / (y1 - y0) * ah
+
+    poles = [to_pt(p.real, p.imag) for p in points]
+    placed = []
+
+    def overlap(a, b):
+        return max(0.0, min(a[2], b[2]) - max(a[0], b[0])) * max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
+
+    for ann in labelled:
+        px, py = to_pt(*ann.xy)
+        w, h = text_size(ann.get_text(), ann.get_fontproperties())
+        w, h = w + 2 * pad, h + 2 * pad
+        corners = [(px + offset, py + offset), (px - offset - w, py + offset),
+                   (px + offset, py - offset - h), (px - offset - w, py - offset - h)]
+        slid = [(min(max(cx, 0.0), aw - w), min(max(cy, 0.0), ah - h)) for cx, cy in corners]
+        best, best_cost = None, None
+        for k, (cx, cy) in enumerate(corners + slid):
+            b = (cx, cy, cx + w, cy + h)
+            outside = max(0.0, -cx) + max(0.0, -cy) + max(0.0, b[2] - aw) + max(0.0, b[3] - ah)
+            covered = sum(1 for qx, qy in poles
+                          if b[0] - marker < qx < b[2] + marker and b[1] - marker < qy < b[3] + marker)
+            cost = (outside > 0.5, covered > 0, sum(overlap(b, o) for o in placed), outside, k)
+            if best_cost is None or cost < best_cost:
+                best, best_cost = b, cost
+            if cost[:3] == (False, False, 0):
+                break
+        placed.append(best)
+        ann.set_ha("left")
+        ann.set_va("bottom")
+        ann.xyann = (best[0] + pad - px, best[1] + pad - py)
 
 
 def _mode_label(mode):
@@ -138,8 +187,8 @@ def pole_map_plot(modes, *, labels=None, zetas=(0.1, 0.2, 0.4, 0.7, 0.9), wns=No
     r_zoom = 3 * abs(complex(focus.eigenvalues[0])) if focus is not None else 0.0
 
     ncols = 2 if focus is not None else 1
-    fig = new_figure(figsize=figsize or (5.2 * ncols, 4.4))
-    axes = fig.subplots(1, ncols, squeeze=False)[0]
+    fig, axes = template_figure("pole_map_plot", figsize=figsize or (5.2 * ncols, 4.4), ncols=ncols)
+    axes = axes[0]
 
     def extent(points):
         re = np.real(points)
@@ -157,6 +206,7 @@ def pole_map_plot(modes, *, labels=None, zetas=(0.1, 0.2, 0.4, 0.7, 0.9), wns=No
         panels.append((axes[1], near if near.size else np.array([fl]),
                        f"zoom: {_PRETTY.get(focus.name, focus.name)}"))
 
+    labelled = []
     for k_panel, (ax, pts, sub) in enumerate(panels):
         xlim, ylim = extent(pts)
         rmax = math.hypot(min(xlim[0], 0.0), ylim[1])
@@ -175,9 +225,9 @@ def pole_map_plot(modes, *, labels=None, zetas=(0.1, 0.2, 0.4, 0.7, 0.9), wns=No
                         continue
                     if k_panel == 0 and focus is not None and abs(lam) <= r_zoom:
                         continue        # labelled in the zoom panel
-                    ax.annotate(_mode_label(m), (lam.real, lam.imag), xytext=(8, 8),
-                                textcoords="offset points", fontsize=8,
-                                bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="0.7", alpha=0.9))
+                    labelled.append((ax, ax.annotate(
+                        _mode_label(m), (lam.real, lam.imag), xytext=(8, 8), textcoords="offset points",
+                        fontsize=8, bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="0.7", alpha=0.9))))
         ax.set_xlim(*xlim)
         ax.set_ylim(*ylim)
         ax.set_xlabel("Real part σ [1/s]")
@@ -186,4 +236,7 @@ def pole_map_plot(modes, *, labels=None, zetas=(0.1, 0.2, 0.4, 0.7, 0.9), wns=No
     if len(tables) > 1:
         axes[0].legend(fontsize=8, loc="lower left")
     fig.suptitle(title if title is not None else "Poles in the s-plane", fontsize=11)
+    fit_grid(fig, axes)
+    for ax, pts, _ in panels:
+        _place_labels(ax, [a for x, a in labelled if x is ax], allp)
     return fig

@@ -6,7 +6,9 @@ import math
 import numpy as np
 
 from phugoid.errors import PhugoidError
-from phugoid.plotting._common import TITLES, display_units, new_figure, variable_label
+from phugoid.plotting._common import (DECIMATE_BUCKETS, TITLES, decimate, display_units, new_figure, template_figure,
+                                      variable_label)
+from phugoid.plotting._layout import fit_grid
 
 #: Gehlot et al. (2019)'s four panels (alpha, u, theta, elevator).
 B747_STUDY_VARIABLES = ("alpha", "u", "theta", "elevator")
@@ -32,13 +34,27 @@ def _resolve(history, variables, *, strict: bool):
     return out
 
 
+def _line(t, y, t_range, buckets):
+    """The samples of a line to draw: those in ``t_range`` (and one beyond each end), decimated."""
+    t = np.asarray(t, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if buckets is None:
+        return t, y
+    if t_range is not None and t.size:
+        i0 = max(int(np.searchsorted(t, min(t_range), side="left")) - 1, 0)
+        i1 = min(int(np.searchsorted(t, max(t_range), side="right")) + 1, t.size)
+        t, y = t[i0:i1], y[i0:i1]
+    return decimate(t, y, buckets)
+
+
 def _grid(n, ncols):
     ncols = max(1, min(ncols, n))
     return math.ceil(n / ncols), ncols
 
 
 def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int = 2,
-                      title: str | None = None, figsize=None, t_range=None):
+                      title: str | None = None, figsize=None, t_range=None,
+                      decimate_to: int | None = DECIMATE_BUCKETS):
     """A grid of time histories, one variable per panel (Gehlot et al. (2019)'s layout by default).
 
     Parameters
@@ -58,6 +74,11 @@ def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int 
         Figure size [in].
     t_range : tuple of float, optional
         Time axis limits [s].
+    decimate_to : int or None
+        Long lines are drawn through the samples :func:`phugoid.plotting._common.decimate`
+        keeps for this many pixel columns (the first, last, smallest and
+        largest sample of each: the same line up to antialiasing, to 300 dpi
+        on the default size); None draws every sample.
 
     Returns
     -------
@@ -73,7 +94,9 @@ def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int 
     if not names:
         raise PhugoidError("nothing to plot: none of the variables is in the time history")
     nrows, ncols = _grid(len(names), ncols)
-    fig = new_figure(figsize=figsize or (4.2 * ncols, 2.7 * nrows))
+    # constrained layout (drawn twice when saved): the interactive and ``simulate --plot`` figure,
+    # not in the report; its baseline image (tests/baseline) is drawn so
+    fig = new_figure(figsize=figsize or (4.2 * ncols, 2.7 * nrows), layout="constrained")
     axes = fig.subplots(nrows, ncols, squeeze=False)
     t = history.t
     for k, ax in enumerate(axes.flat):
@@ -83,7 +106,8 @@ def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int 
         name = names[k]
         unit = history.unit(name)
         _, factor = display_units(unit, units)
-        ax.plot(t, history.get(name) * factor, color=_COLORS.get(name, f"C{k}"), lw=1.2, label=name)
+        ax.plot(*_line(t, history.get(name) * factor, t_range, decimate_to), color=_COLORS.get(name, f"C{k}"), lw=1.2,
+                label=name)
         ax.set_xlabel("Time [s]")
         ax.set_ylabel(variable_label(name, unit, units))
         ax.set_title(TITLES.get(name, variable_label(name, unit, units).split(" [")[0]), fontsize=10)
@@ -97,7 +121,7 @@ def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int 
 
 
 def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", ncols: int = 2,
-                 title: str | None = None, figsize=None, t_range=None):
+                 title: str | None = None, figsize=None, t_range=None, decimate_to: int | None = DECIMATE_BUCKETS):
     """Several time histories on the same axes (e.g. exact vs approximation).
 
     Parameters
@@ -119,6 +143,9 @@ def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", n
         Figure size [in].
     t_range : tuple of float, optional
         Time axis limits [s].
+    decimate_to : int or None
+        Pixel columns long lines are decimated for (see :func:`time_history_plot`);
+        None draws every sample.
 
     Returns
     -------
@@ -149,8 +176,8 @@ def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", n
             if not any(v in h for h in histories):
                 raise PhugoidError(f"no time history has variable '{v}'")
     nrows, ncols = _grid(len(names), ncols)
-    fig = new_figure(figsize=figsize or (4.2 * ncols, 2.7 * nrows))
-    axes = fig.subplots(nrows, ncols, squeeze=False)
+    fig, axes = template_figure("overlay_plot", figsize=figsize or (4.2 * ncols, 2.7 * nrows), nrows=nrows,
+                                ncols=ncols)
     for k, ax in enumerate(axes.flat):
         if k >= len(names):
             ax.set_visible(False)
@@ -160,7 +187,8 @@ def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", n
         _, factor = display_units(unit, units)
         for i, (h, lab) in enumerate(zip(histories, labels)):
             if name in h:
-                ax.plot(h.t, h.get(name) * factor, _STYLES[i % len(_STYLES)], color=f"C{i}", lw=1.3, label=lab)
+                ax.plot(*_line(h.t, h.get(name) * factor, t_range, decimate_to), _STYLES[i % len(_STYLES)],
+                        color=f"C{i}", lw=1.3, label=lab)
         ax.set_xlabel("Time [s]")
         ax.set_ylabel(variable_label(name, unit, units))
         ax.grid(True, alpha=0.4)
@@ -171,6 +199,7 @@ def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", n
     axes.flat[0].legend(fontsize=8, loc="best")
     if title:
         fig.suptitle(title, fontsize=11)
+    fit_grid(fig, axes)
     return fig
 
 

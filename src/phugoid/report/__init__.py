@@ -10,7 +10,9 @@ approximations and their errors, the main transfer functions, the responses
 to the standard manoeuvres, the pole map and the MIL-F-8785C verdicts; a
 flying-qualities summary with charts; envelope sweeps when there are several
 conditions; and the validity notes.  A section whose module or data is
-missing becomes a note.  :func:`render` turns the
+missing becomes a note.  The figures (PNG or SVG, ``figure_format``) are
+made and drawn once each, in worker processes where that helps
+(:mod:`phugoid.plotting.pool`).  :func:`render` turns the
 :class:`~phugoid.report.document.Document` into text through the jinja2
 templates of ``phugoid/report/templates`` (:mod:`~phugoid.report.html`,
 :mod:`~phugoid.report.markdown`); :func:`write_report` renders and writes

@@ -29,7 +29,9 @@ import datetime as _dt
 
 from phugoid._version import __version__
 from phugoid.aircraft import Aircraft, FlightCondition
+from phugoid.errors import DataError
 from phugoid.io.aircraft_toml import load_aircraft
+from phugoid.plotting.pool import FIGURE_FORMATS, FigurePool, default_jobs, report_figures
 from phugoid.report.aircraft_data import aircraft_blocks, trim_blocks, validity_blocks
 from phugoid.report.approx_transfer import approx_blocks, tf_blocks
 from phugoid.report.context import ReportContext
@@ -74,6 +76,7 @@ def _document(ctx: ReportContext) -> Document:
     if ctx.envelope and len(conds) > 1:
         sections.append(ctx.safe("Flight envelope", lambda: envelope_blocks(ctx), id="envelope"))
     sections.append(ctx.safe("Validity of the analysis", lambda: validity_blocks(ctx), id="validity"))
+    sections = ctx.finish(sections)
     meta = {"generator": f"phugoid {__version__}",
             "date": _dt.date.today().isoformat(),
             "aircraft_file": ac.path or ac.name,
@@ -87,7 +90,8 @@ def _document(ctx: ReportContext) -> Document:
 
 def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None, category: str | None = None,
                  figures: bool = True, envelope: bool = True, dpi: int = 90, progress=None,
-                 cap_form: str = "8785C") -> Document:
+                 cap_form: str = "8785C", figure_format: str = "png", jobs: int | None = None,
+                 pool: FigurePool | None = None) -> Document:
     """The report of an aircraft as a :class:`~phugoid.report.document.Document`.
 
     Parameters
@@ -103,11 +107,25 @@ def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None
     envelope : bool
         Add the envelope sweep when several conditions are reported.
     dpi : int
-        Resolution of the embedded PNG figures [dots per inch].
+        Resolution of the embedded PNG figures [dots per inch]; an SVG figure
+        is shown at the size its PNG would have.
     progress : callable, optional
         Progress callback for the envelope sweeps (:class:`phugoid.envelope.progress.StderrProgress`).
     cap_form : {"8785C", "1797"}
         Short-period frequency criterion.
+    figure_format : {"png", "svg"}
+        Format of the embedded figures.
+    jobs : int, optional
+        Worker processes making and drawing the figures
+        (:class:`~phugoid.plotting.pool.FigurePool`, forked when the report
+        starts); 1 makes and draws them here, one after the other.  Default:
+        one per usable CPU (:func:`~phugoid.plotting.pool.default_jobs`), 1
+        for a report of fewer than 4 figures or where ``os.fork`` is missing.
+        The document is the same whatever the number.
+    pool : FigurePool, optional
+        A pool already started (``jobs`` is then ignored): ``phugoid report``
+        starts it before it imports the report's modules, so that the workers
+        get ready meanwhile.  The caller closes it.
 
     Returns
     -------
@@ -119,6 +137,18 @@ def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None
         conds = list(aircraft.conditions)
     else:
         conds = [c if isinstance(c, FlightCondition) else aircraft.condition(c) for c in conditions]
-    ctx = ReportContext(aircraft, conds, aircraft_class=aircraft_class, category=category, figures=figures,
-                        envelope=envelope, dpi=dpi, progress=progress, cap_form=cap_form)
-    return _document(ctx)
+    if figure_format not in FIGURE_FORMATS:
+        raise DataError(f"unknown figure format {figure_format!r}; expected one of {', '.join(FIGURE_FORMATS)}")
+
+    def document(p):
+        ctx = ReportContext(aircraft, conds, aircraft_class=aircraft_class, category=category, figures=figures,
+                            envelope=envelope, dpi=dpi, progress=progress, cap_form=cap_form,
+                            figure_format=figure_format, pool=p)
+        return _document(ctx)
+
+    if pool is not None:
+        return document(pool)
+    if jobs is None:
+        jobs = default_jobs(report_figures(conds, envelope=envelope) if figures else 0)
+    with FigurePool(jobs, format=figure_format) as p:
+        return document(p)

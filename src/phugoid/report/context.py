@@ -7,12 +7,15 @@ conditions and the options, computes each condition's mode tables
 (:func:`phugoid.qualities.evaluate_modes`) once for all the
 sections that show them, runs each section builder so that a failure becomes
 a note (:meth:`ReportContext.safe`), and draws figures
-(:meth:`ReportContext.fig`).  The section builders live beside it, one module
-per group of sections; nothing here prints.
+(:meth:`ReportContext.fig`: made and drawn to PNG or SVG bytes by the
+:class:`~phugoid.plotting.pool.FigurePool`, at once or in a worker process,
+and put in place by :meth:`ReportContext.finish`).  The section builders live
+beside it, one module per group of sections; nothing here prints.
 """
 from __future__ import annotations
 
-import io
+import bisect
+import dataclasses
 import math
 import traceback
 
@@ -22,6 +25,7 @@ from phugoid.linear.forms import lateral_model, longitudinal_model, n_alpha
 from phugoid.linear.modes import find_modes
 from phugoid.qualities import evaluate_modes, format_level
 from phugoid.report.document import Figure, Note, Section
+from phugoid.plotting.pool import FIGURE_FORMATS, FigurePool
 from phugoid.units import FT, LBF, SLUG
 
 __all__ = ["ReportContext", "Units", "MODE_TITLES", "fmt", "level_cells"]
@@ -94,11 +98,31 @@ def level_cells(rep, modes, row, levels) -> list[str]:
     return cells
 
 
-def _png(fig, dpi) -> bytes:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
-    fig.clear()
-    return buf.getvalue()
+@dataclasses.dataclass(frozen=True)
+class _PendingFigure:
+    """A figure being drawn: :meth:`ReportContext.finish` puts the :class:`Figure` in its place."""
+
+    ticket: int
+    caption: str
+    id: str
+    format: str
+
+
+_oid = id   # the builtin (``id`` is a parameter name below)
+
+
+def _failure(title, exc, id):  # noqa: A002
+    """(message, section holding it as a note) of a section builder that raised ``exc``."""
+    if isinstance(exc, ImportError):
+        name = getattr(exc, "name", None) or str(exc)
+        msg = f"{title}: not available, a module it needs is not installed ({name})"
+    elif isinstance(exc, PhugoidError):
+        msg = f"{title}: not available: {' '.join(str(exc).split())}"
+    else:
+        last = traceback.extract_tb(exc.__traceback__)[-1]
+        msg = (f"{title}: could not be built ({type(exc).__name__}: {' '.join(str(exc).split())}; "
+               f"at {last.filename.rsplit('/', 1)[-1]}:{last.lineno})")
+    return msg, Section(title, (Note(msg, "missing"),), id=id)
 
 
 class ReportContext:
@@ -120,10 +144,17 @@ class ReportContext:
         Progress callback of the envelope sweeps.
     cap_form : {"8785C", "1797"}
         Short-period frequency criterion.
+    figure_format : {"png", "svg"}
+        Format of the embedded figures.
+    pool : FigurePool, optional
+        Makes and draws the figures (default: each at once, in this process).
     """
 
     def __init__(self, aircraft: Aircraft, conditions, *, aircraft_class, category, figures, envelope, dpi,
-                 progress, cap_form):
+                 progress, cap_form, figure_format="png", pool=None):
+        if figure_format not in FIGURE_FORMATS:
+            raise PhugoidError(f"unknown figure format {figure_format!r}; expected one of "
+                               f"{', '.join(FIGURE_FORMATS)}")
         self.ac = aircraft
         self.conds = list(conditions)
         self.cls_override = aircraft_class
@@ -133,39 +164,81 @@ class ReportContext:
         self.dpi = dpi
         self.progress = progress
         self.cap_form = cap_form
+        self.figure_format = figure_format
+        self.pool = pool if pool is not None else FigurePool(1)
         self.u = Units(aircraft.units)
         self.problems: list[str] = []
+        self._problem_keys: list[int] = []   # order of the builder that recorded each problem
+        self._built = {}                     # id of a section built by safe -> (order, title, id)
+        self._order = 0
         self.tables: dict = {}   # condition name -> {axis: ModeTable}
         self.reports: dict = {}  # condition name -> QualityReport
         self.n_alpha: dict = {}  # condition name -> n/alpha [g/rad] or None
 
+    def _problem(self, order, msg):
+        k = bisect.bisect_right(self._problem_keys, order)
+        self._problem_keys.insert(k, order)
+        self.problems.insert(k, msg)
+
     def safe(self, title, fn, *, id=""):  # noqa: A002
         """Run a section builder; on failure a section holding a note, and the problem recorded."""
+        order = self._order
+        self._order += 1
         try:
             res = fn()
-        except (ImportError, ModuleNotFoundError) as exc:
-            name = getattr(exc, "name", None) or str(exc)
-            msg = f"{title}: not available, a module it needs is not installed ({name})"
-            self.problems.append(msg)
-            return Section(title, (Note(msg, "missing"),), id=id)
         except Exception as exc:  # noqa: BLE001 - a report section must not stop the report
-            if isinstance(exc, PhugoidError):
-                msg = f"{title}: not available: {' '.join(str(exc).split())}"
-            else:
-                last = traceback.extract_tb(exc.__traceback__)[-1]
-                msg = (f"{title}: could not be built ({type(exc).__name__}: {' '.join(str(exc).split())}; "
-                       f"at {last.filename.rsplit('/', 1)[-1]}:{last.lineno})")
-            self.problems.append(msg)
-            return Section(title, (Note(msg, "missing"),), id=id)
-        if isinstance(res, Section):
-            return res
-        return Section(title, tuple(res), id=id)
+            msg, sec = _failure(title, exc, id)
+            self._problem(order, msg)
+            return sec
+        sec = res if isinstance(res, Section) else Section(title, tuple(res), id=id)
+        self._built[_oid(sec)] = (order, title, id)
+        return sec
 
     def fig(self, make, caption, *, id=""):  # noqa: A002
-        """A :class:`Figure` drawn by ``make()`` (a matplotlib figure), or a note when figures are off."""
+        """The figure ``make()`` returns, or a note when figures are off.
+
+        ``make`` is a picklable recipe (a :func:`functools.partial` of a
+        :mod:`phugoid.plotting` function): :attr:`pool` runs it here at once
+        (an error fails the section, as any other) or in a worker process
+        (an error fails the section in :meth:`finish`, with the same note).
+        The block returned is a placeholder until :meth:`finish`.
+        """
         if not self.figures:
             return Note(f"figure omitted: {caption}")
-        return Figure(png=_png(make(), self.dpi), caption=caption, alt=caption, id=id)
+        ticket = self.pool.submit(make, format=self.figure_format, dpi=self.dpi)
+        return _PendingFigure(ticket, caption, id, self.figure_format)
+
+    def finish(self, sections):
+        """``sections`` with every figure placeholder replaced by its :class:`Figure`.
+
+        A section whose figure could not be made (in a worker) becomes the
+        note :meth:`safe` gives, its problem recorded in document order.
+        """
+        def fill(s):
+            if not isinstance(s, Section):
+                return s
+            blocks, failed = [], None
+            for b in s.blocks:
+                if not isinstance(b, _PendingFigure):
+                    blocks.append(b)
+                    continue
+                try:
+                    data, (w, h) = self.pool.result(b.ticket)
+                except Exception as exc:  # noqa: BLE001 - as safe() would have caught it
+                    failed = failed or exc
+                    continue
+                size = (round(w * self.dpi), round(h * self.dpi)) if b.format == "svg" else (0, 0)
+                blocks.append(Figure(data=data, caption=b.caption, alt=b.caption, id=b.id, format=b.format,
+                                     width=size[0], height=size[1]))
+            subs = tuple(fill(x) for x in s.subsections)
+            if failed is not None:
+                order, title, sid = self._built.get(_oid(s), (self._order, s.title, s.id))
+                msg, note = _failure(title, failed, sid)
+                self._problem(order, msg)
+                return note
+            return dataclasses.replace(s, blocks=tuple(blocks), subsections=subs)
+
+        return [fill(s) for s in sections]
 
     def class_category(self, cond: FlightCondition | None):
         """(aircraft class, flight-phase category) of ``cond``: command line, then condition, then aircraft."""

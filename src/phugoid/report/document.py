@@ -43,12 +43,29 @@ class Table:
 
 @dataclass(frozen=True)
 class Figure:
-    """A PNG image (bytes) with its caption."""
+    """A figure: PNG or SVG bytes with its caption and display size.
 
-    png: bytes
+    ``width`` and ``height`` are the size it is shown at [CSS px] (the PNG's
+    pixels; an SVG is shown at the size the PNG would have), 0 when unknown.
+    """
+
+    data: bytes
     caption: str
     alt: str = ""
     id: str = ""
+    format: str = "png"
+    width: int = 0
+    height: int = 0
+
+    @property
+    def png(self) -> bytes:
+        """The PNG bytes (empty for an SVG figure)."""
+        return self.data if self.format == "png" else b""
+
+    @property
+    def mime(self) -> str:
+        """Media type of :attr:`data` (``image/png`` or ``image/svg+xml``)."""
+        return "image/svg+xml" if self.format == "svg" else "image/png"
 
 
 @dataclass(frozen=True)

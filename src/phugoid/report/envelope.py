@@ -11,6 +11,7 @@ like GE (1964), Table 3.7, and the Levels over the grid.
 from __future__ import annotations
 
 import math
+from functools import partial
 
 import numpy as np
 
@@ -153,8 +154,8 @@ def envelope_blocks(ctx: ReportContext):
         modes += ["dutch_roll", "roll", "spiral"]
     for mode in modes:
         for gcat, rs in groups:
-            blocks.append(ctx.fig(lambda mode=mode, rs=rs, gcat=gcat:
-                                  envelope_plot(rs, mode, aircraft_class=cls, category=gcat, cap_form=ctx.cap_form),
+            blocks.append(ctx.fig(partial(envelope_plot, rs, mode, aircraft_class=cls, category=gcat,
+                                          cap_form=ctx.cap_form),
                                   f"{MODE_TITLES.get(mode, mode.capitalize())} over the envelope "
                                   f"(MIL-F-8785C class {cls}, category {gcat}"
                                   + (f"; {', '.join(r.data.conditions[0] for r in rs)}" if len(groups) > 1

@@ -11,6 +11,8 @@ short-period (CAP) and dutch-roll charts.
 """
 from __future__ import annotations
 
+from functools import partial
+
 from phugoid.errors import PhugoidError
 from phugoid.io.tables import HEADER, mode_rows
 from phugoid.qualities import MODES, format_band
@@ -47,8 +49,8 @@ def pole_blocks(ctx: ReportContext, cond):
     tabs = ctx.mode_tables(cond)
     if not tabs:
         return [Note("no model at this condition", "missing")]
-    return [ctx.fig(lambda: pole_map_plot(list(tabs.values()), labels=list(tabs), annotate="all",
-                                          title=f"{ctx.ac.name}/{cond.name}: poles"),
+    return [ctx.fig(partial(pole_map_plot, list(tabs.values()), labels=list(tabs), annotate="all",
+                            title=f"{ctx.ac.name}/{cond.name}: poles"),
                     f"Poles of the {' and '.join(tabs)} models in the s-plane",
                     id=f"fig-poles-{slug(cond.name)}")]
 
@@ -109,8 +111,7 @@ def qualities_summary_blocks(ctx: ReportContext):
             groups.setdefault(p[3], []).append(p[:3])
         for (cls, cat), g in groups.items():
             kw = {"cap_form": ctx.cap_form} if chart is cap_chart else {}
-            blocks.append(ctx.fig(lambda g=g, cls=cls, cat=cat, chart=chart, kw=kw:
-                                  chart(g, aircraft_class=cls, category=cat, **kw),
+            blocks.append(ctx.fig(partial(chart, g, aircraft_class=cls, category=cat, **kw),
                                   f"Flying qualities, {what}: class {cls}, category {cat}",
                                   id=f"fig-fq-{slug(what)}-{slug(cat)}"))
     return blocks

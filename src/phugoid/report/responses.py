@@ -9,6 +9,8 @@ responses are those of :func:`phugoid.linear.response.simulate_linear`
 """
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from phugoid.core.inputs import B747_STUDY_MANEUVERS, b747_study_maneuver, doublet, pulse
@@ -20,29 +22,33 @@ from phugoid.units import DEG
 
 __all__ = ["response_blocks"]
 
+#: Recursion of :func:`~phugoid.linear.response.simulate_linear` for the report's responses:
+#: numpy.  A report runs some 20 simulations in a fresh process, where loading numba and its
+#: compiled kernels (0.3 to 0.6 s) costs more than it saves (0.05 s for all of them in numpy);
+#: the two agree to 4e-13 relative (the 747 manoeuvres).
+BACKEND = "numpy"
+
 
 def _longitudinal(ctx: ReportContext, cond, overlay_plot):
     units = ctx.ac.units
     lon = longitudinal_model(ctx.ac, cond)
     if "elevator" not in lon.inputs:
         t = np.linspace(0.0, 200.0, 8001)
-        hist = [simulate_linear(lon, t, x0={"alpha": 1.0 * DEG}, name="alpha(0) = 1 deg"),
-                simulate_linear(lon, t, x0={"u": 0.05 * lon.V0}, name="u(0) = 5 % of V")]
+        hist = [simulate_linear(lon, t, x0={"alpha": 1.0 * DEG}, name="alpha(0) = 1 deg", backend=BACKEND),
+                simulate_linear(lon, t, x0={"u": 0.05 * lon.V0}, name="u(0) = 5 % of V", backend=BACKEND)]
         return [Note("the data file has no elevator derivatives: the standard elevator manoeuvres "
                      "cannot be flown; free responses to initial disturbances are shown instead", "missing"),
-                ctx.fig(lambda: overlay_plot(hist, ("alpha", "u", "theta", "q"), labels=[h.name for h in hist],
-                                             units=units,
-                                             title=f"{ctx.ac.name}/{cond.name}: free longitudinal responses"),
+                ctx.fig(partial(overlay_plot, hist, ("alpha", "u", "theta", "q"), labels=[h.name for h in hist],
+                                units=units, title=f"{ctx.ac.name}/{cond.name}: free longitudinal responses"),
                         "Longitudinal free responses to alpha(0) = 1 deg and u(0) = 5 % of V",
                         id=f"fig-lon-{slug(cond.name)}")]
     hist, labels = [], []
     for name, what in B747_STUDY_MANEUVERS.items():
         t, de = b747_study_maneuver(name)
-        hist.append(simulate_linear(lon, t, {"elevator": de}, name=f"{name}: {what}"))
+        hist.append(simulate_linear(lon, t, {"elevator": de}, name=f"{name}: {what}", backend=BACKEND))
         labels.append(f"{name}: {what}")
-    blocks = [ctx.fig(lambda: overlay_plot(hist, ("alpha", "u", "theta", "elevator"), labels=labels, units=units,
-                                           title=f"{ctx.ac.name}/{cond.name}: elevator "
-                                                 f"manoeuvres of Gehlot et al. (2019)"),
+    blocks = [ctx.fig(partial(overlay_plot, hist, ("alpha", "u", "theta", "elevator"), labels=labels, units=units,
+                              title=f"{ctx.ac.name}/{cond.name}: elevator manoeuvres of Gehlot et al. (2019)"),
                       "Longitudinal responses to the five standard elevator manoeuvres of "
                       "Gehlot et al. (2019), Appendix A, 0-300 s", id=f"fig-lon-{slug(cond.name)}")]
     peaks = []
@@ -62,14 +68,14 @@ def _lateral(ctx: ReportContext, cond, overlay_plot):
     hist = []
     if "rudder" in lat.inputs:
         hist.append(simulate_linear(lat, t, {"rudder": doublet(t, amplitude=2 * DEG, start=1.0, width=1.0)},
-                                    name="rudder doublet 2 deg, 1 s"))
+                                    name="rudder doublet 2 deg, 1 s", backend=BACKEND))
     if "aileron" in lat.inputs:
         hist.append(simulate_linear(lat, t, {"aileron": pulse(t, amplitude=2 * DEG, start=1.0, width=1.0)},
-                                    name="aileron pulse 2 deg, 1 s"))
+                                    name="aileron pulse 2 deg, 1 s", backend=BACKEND))
     if not hist:
-        hist.append(simulate_linear(lat, t, x0={"beta": 1.0 * DEG}, name="beta(0) = 1 deg"))
-    return [ctx.fig(lambda: overlay_plot(hist, ("beta", "p", "r", "phi"), labels=[h.name for h in hist],
-                                         units=ctx.ac.units, title=f"{ctx.ac.name}/{cond.name}: lateral responses"),
+        hist.append(simulate_linear(lat, t, x0={"beta": 1.0 * DEG}, name="beta(0) = 1 deg", backend=BACKEND))
+    return [ctx.fig(partial(overlay_plot, hist, ("beta", "p", "r", "phi"), labels=[h.name for h in hist],
+                            units=ctx.ac.units, title=f"{ctx.ac.name}/{cond.name}: lateral responses"),
                     "Lateral-directional responses (" + "; ".join(h.name for h in hist) + ")",
                     id=f"fig-lat-{slug(cond.name)}")]
 

@@ -15,8 +15,8 @@ DESCRIPTION = (
     "Write a self-contained report of an aircraft: data and sources, each condition's trim, mode "
     "tables, approximations and their errors, main transfer functions, responses to the standard "
     "manoeuvres, pole map and MIL-F-8785C verdicts, a flying-qualities summary with charts, envelope "
-    "sweeps when there are several conditions, and the validity notes. HTML embeds its figures (no "
-    "network needed) and prints cleanly."
+    "sweeps when there are several conditions, and the validity notes. HTML embeds its figures, PNG "
+    "or SVG (no network needed), and prints cleanly."
 )
 
 
@@ -39,29 +39,59 @@ def add_arguments(p) -> None:
                    help="short-period frequency criterion (default 8785C)")
     p.add_argument("--no-envelope", action="store_true", help="leave out the envelope sweep")
     p.add_argument("--dpi", type=int, default=90, help="figure resolution [dots per inch] (default 90)")
+    p.add_argument("--figure-format", choices=("png", "svg"), default="png",
+                   help="format of the embedded figures: png (default) or svg (vector, sharp at any zoom, "
+                        "about as large)")
+    p.add_argument("--jobs", "-j", type=int, default=0, metavar="N",
+                   help="worker processes making and drawing the figures (default 0: one per usable CPU, "
+                        "none for fewer than 4 figures; 1: none); the report is the same whatever the number")
+
+
+def _planned(aircraft, args):
+    """The conditions the report will have, to size the pool of figure workers (a wrong choice is
+    reported later, in its turn)."""
+    from phugoid.errors import PhugoidError
+
+    if getattr(args, "all", False):
+        return list(aircraft.conditions)
+    try:
+        return [aircraft.condition(args.condition)]
+    except PhugoidError:
+        return []
 
 
 def run(args) -> int:
     from phugoid import load_aircraft
-    from phugoid.qualities import normalize_category, normalize_class
-    from phugoid.report import build_report, check_output_path, write_report
-    from phugoid.envelope.progress import StderrProgress
-    from phugoid.cli.common import selected_conditions
+    from phugoid.plotting.pool import FigurePool, default_jobs, report_figures
 
     fmt = args.format or ("markdown" if str(args.out).lower().endswith((".md", ".markdown")) else "html")
     ac = load_aircraft(args.aircraft)
     protect = [ac.path] if ac.path else []
-    check_output_path(args.out, protect=protect)     # fail before the work (also /proc, a read-only folder)
-    if args.aircraft_class:
-        normalize_class(args.aircraft_class)
-    if args.category:
-        normalize_category(args.category)
-    if not 20 <= args.dpi <= 600:
-        raise DataError(f"--dpi must be between 20 and 600, got {args.dpi}")
-    conds = selected_conditions(ac, args)
-    doc = build_report(ac, [c.name for c in conds], aircraft_class=args.aircraft_class, category=args.category,
-                       envelope=not args.no_envelope, dpi=args.dpi, cap_form=args.cap_form,
-                       progress=StderrProgress("envelope sweep"))
+    jobs = args.jobs if 0 < args.jobs <= 64 else default_jobs(report_figures(_planned(ac, args),
+                                                                            envelope=not args.no_envelope))
+    # the figure workers start now: they import matplotlib while the report's modules load
+    with FigurePool(jobs, format=args.figure_format) as pool:
+        from phugoid.cli.common import selected_conditions
+        from phugoid.envelope.progress import StderrProgress
+        from phugoid.qualities import normalize_category, normalize_class
+        from phugoid.report import build_report, check_output_path
+
+        check_output_path(args.out, protect=protect)  # fail before the work (also /proc, a read-only folder)
+        if args.aircraft_class:
+            normalize_class(args.aircraft_class)
+        if args.category:
+            normalize_category(args.category)
+        if not 20 <= args.dpi <= 600:
+            raise DataError(f"--dpi must be between 20 and 600, got {args.dpi}")
+        if not 0 <= args.jobs <= 64:
+            raise DataError(f"--jobs must be 0 (one per CPU) or a number of processes up to 64, got {args.jobs}")
+        conds = selected_conditions(ac, args)
+        doc = build_report(ac, [c.name for c in conds], aircraft_class=args.aircraft_class,
+                           category=args.category, envelope=not args.no_envelope, dpi=args.dpi,
+                           cap_form=args.cap_form, progress=StderrProgress("envelope sweep"),
+                           figure_format=args.figure_format, pool=pool)
+    from phugoid.report import write_report
+
     path = write_report(doc, args.out, format=fmt, protect=protect)
     n_fig = len(doc.figures())
     print(f"wrote {path} ({fmt}, {len(conds)} condition{'s' if len(conds) != 1 else ''}, {n_fig} figures, "
