@@ -139,7 +139,11 @@ _RETRY_MIN = 32
 
 
 def _bairstow_steps(a3, a2, a1, a0, u, v, k):
-    """k Bairstow steps for the factor s^2 + u s + v; returns (u, v, |du| + |dv|)."""
+    """k Bairstow steps for the factor s^2 + u s + v; returns (u, v, |du| + |dv|).
+
+    The same arithmetic serves arrays (one element per matrix) and Python floats
+    (:mod:`phugoid.core.modal.scalar`): ``abs`` is ``np.abs`` on arrays and stays a float on floats.
+    """
     for _ in range(k):
         b1 = a3 - u
         b0 = a2 - u * b1 - v
@@ -152,7 +156,7 @@ def _bairstow_steps(a3, a2, a1, a0, u, v, k):
         dv = ((g * u - h) * d - g * v * c) / det
         u = u - du
         v = v - dv
-    return u, v, np.abs(du) + np.abs(dv)
+    return u, v, abs(du) + abs(dv)
 
 
 def quadratic_factor(coef):

@@ -48,28 +48,12 @@ def _charpoly(a):
     return out[:4], out[4:]
 
 
-def _steps(a3, a2, a1, a0, u, v, k):
-    for _ in range(k):
-        b1 = a3 - u
-        b0 = a2 - u * b1 - v
-        c = a1 - u * b0 - v * b1
-        d = a0 - v * b0
-        g = b1 - u
-        h = b0 - v
-        det = v * g * g + h * (h - u * g)
-        du = (g * d - h * c) / det
-        dv = ((g * u - h) * d - g * v * c) / det
-        u = u - du
-        v = v - dv
-    return u, v, abs(du) + abs(dv)
-
-
 def _refine(a3, a2, a1, a0, u, v):
     """:func:`phugoid.core.modal.poly.refine_factor` for one quartic."""
     done = _FIRST
     while done < _MAX:
         k = 1 if done < 8 else 4
-        u, v, step = _steps(a3, a2, a1, a0, u, v, k)
+        u, v, step = _poly._bairstow_steps(a3, a2, a1, a0, u, v, k)
         done += k
         if step <= _STEP_RTOL * (abs(u) + abs(v)) or not (math.isfinite(u) and math.isfinite(v)):
             break
@@ -150,7 +134,7 @@ def eig_one(a):
             q = a2 - v - u * p
             v = a0 / q
             u = (a1 - v * p) / q
-        u, v, _ = _steps(a3, a2, a1, a0, u, v, _FIRST)
+        u, v, _ = _poly._bairstow_steps(a3, a2, a1, a0, u, v, _FIRST)
         roots = _roots(c, b, u, v)
         if roots is None:
             u, v = _refine(a3, a2, a1, a0, u, v)
