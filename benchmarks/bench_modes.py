@@ -14,8 +14,9 @@ Aircraft: the XV-5A (derivatives tabulated in Mach and altitude), longitudinal a
   scaled to N; at every other N it runs on all of them.
 
 The eigenvalues are checked equal (per system, largest difference over the largest magnitude
-below 1e-9) before timing.  Imports and the first ``sweep`` call at each N (with the default backend
-nothing is compiled; it includes anything loaded lazily on first use) are printed on their own lines,
+below 1e-9) before timing.  Imports and the first ``sweep`` call at each N (the default backend
+runs the C kernel built at install, or vectorised numpy where it is not built; nothing is
+JIT-compiled; it includes anything loaded lazily on first use, the kernel's ctypes load among them) are printed on their own lines,
 outside the timed regions.  Each ratio is python-control's time over phugoid's for the same N systems (medians
 of the same number of interleaved repetitions).
 
@@ -60,6 +61,8 @@ def main():
     print(f"imports: numpy + phugoid {fmt(t1_import - t0_import)}, phugoid.sweep (lazy) "
           f"{fmt(t2_import - t1_import)}, control {fmt(t3_import - t2_import)} (outside every timed region)")
     print(machine())
+    from phugoid.core.modal import compiled
+    print(f"sweep backend 'auto': {'the C kernel built at install' if compiled.available() else 'vectorised numpy (no C kernel built)'}")
     if control is None:
         print("python-control is not installed: pip install 'phugoid[control]'")
         print("modes: single=nanx n1=nanx n10=nanx n1000=nanx n100000=nanx")

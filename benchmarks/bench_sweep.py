@@ -8,7 +8,8 @@ doprint=False)`` on phugoid's state matrices, given to it for free (not timed). 
 same for every condition, so it is timed on 1,000 conditions (drawn at random) and scaled to the
 grid.
 
-The first ``sweep`` call of the process (with the default backend nothing is compiled; it
+The first ``sweep`` call of the process (the default backend runs the C kernel built at install, or
+vectorised numpy where it is not built: nothing is JIT-compiled; it
 includes whatever loads lazily on first use) is printed on its own line, with its ratio to one
 warm grid, and is outside the timed regions, as are the imports.  Eigenvalues are checked equal
 (largest difference over the largest magnitude, per system, below 1e-9) before timing.  Both

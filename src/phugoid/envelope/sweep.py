@@ -20,6 +20,11 @@ chunk by chunk of points, and names the modes of each point with the rules of
 
 Which path runs (``backend="auto"``)
 ------------------------------------
+* when the C kernel was built at install (:mod:`phugoid.core.modal.compiled`, a C compiler
+  present; ``backend="compiled"`` names it): every batch, one point included, goes through it
+  after the build-up: the algorithm of :mod:`phugoid.core.modal.poly` matrix by matrix
+  (characteristic polynomial, Bairstow, the same trust test, LAPACK for what it cannot vouch
+  for) and the naming rules as integer codes; loading it costs about a millisecond.  Otherwise:
 * one point: the build-up and the eigenvalues and names in Python floats
   (:func:`phugoid.core.modal.modes_one`: characteristic polynomial, Bairstow
   and the naming rules on 16 floats; LAPACK when the polynomial route
@@ -30,7 +35,7 @@ Which path runs (``backend="auto"``)
   points (:func:`phugoid.core.modal.modes_of`, which takes each chunk's
   matrix entries as built, with their zeros known).
 
-No path compiles code or imports numba (``backend="numba"`` does); the
+No path compiles code at run time or imports numba (``backend="numba"`` does); the
 working memory is a few arrays of ``chunk`` points per quantity, beside the
 result (state matrices, eigenvalues, codes and the per-point fields).
 
@@ -47,6 +52,7 @@ import numpy as np
 
 from phugoid.aircraft import Aircraft
 from phugoid.core import modal
+from phugoid.core.modal import compiled
 from phugoid.envelope.buildup import BUILDERS, derivative_buildup
 from phugoid.envelope.result import SweepResult
 from phugoid.envelope.tabulated import TableData, table_data
@@ -82,7 +88,7 @@ def _as_1d(name, x, *, positive=False, allow_none=False):
     return a
 
 
-_BACKENDS = ("auto", "poly", "numpy", "numba")
+_BACKENDS = ("auto", "poly", "numpy", "numba", "compiled")
 _NO_WEIGHT = np.array([np.nan])
 _NO_SHIFT = np.array([0.0])
 _NO_WEIGHT.flags.writeable = False
@@ -118,9 +124,9 @@ def sweep(aircraft, *, mach, altitude, weight=None, dxcg=None, axes=None, method
         The conditions interpolated (default all).
     extrapolate : {"hold", "linear"}
         Outside the tabulated Mach-altitude range.
-    backend : {"auto", "poly", "numpy", "numba"}
+    backend : {"auto", "poly", "numpy", "numba", "compiled"}
         Eigenvalue and naming backend: ``"auto"`` as in the module
-        docstring; ``"poly"`` the vectorised kernels whatever the size;
+        docstring; ``"compiled"`` the C kernel built at install; ``"poly"`` the vectorised kernels whatever the size;
         ``"numpy"`` LAPACK values and vectors; ``"numba"`` the compiled kernel
         (:func:`phugoid.core.modal.modes4`).  The same names and, to about
         1e-13 of the largest root, the same eigenvalues.
@@ -195,6 +201,8 @@ def sweep(aircraft, *, mach, altitude, weight=None, dxcg=None, axes=None, method
     codes = {ax: np.empty((total, 4), dtype=np.int8) for ax in axes}
     # the vectorised kernels take each chunk's matrix entries as they are built; other backends, and
     # the trimmed longitudinal matrices, go through modal.modes4 afterwards
+    if backend == "auto" and compiled.available():
+        backend = "compiled"                      # the C loop: no import or JIT cost, any batch size
     later = set(axes) if backend not in ("auto", "poly") else ({"longitudinal"} & set(axes) if trim else set())
     small = backend == "auto" and total < modal.POLY_MIN_POINTS
 

@@ -22,6 +22,12 @@ Which path runs (``backend``):
     entries).  No compiled code, so no numba import, compile or cache load.
 ``"numpy"``
     :func:`eigvals4` by LAPACK, then the classifiers with LAPACK eigenvectors.
+``"compiled"`` (and ``"auto"`` whenever it is built)
+    The C loop of :mod:`phugoid.core.modal.compiled` (``_cmodes.c``, built by ``pip install``
+    where a C compiler is present): the algorithm of ``"poly"`` matrix by matrix, its
+    characteristic polynomial by principal minors with their rounding bounds, the same initial
+    factor, Bairstow steps and trust test (LAPACK for a matrix it cannot vouch for), and the
+    naming rules as integer codes; no import or JIT cost (about a millisecond to load).
 ``"numba"``
     One compiled loop takes each matrix through the Bairstow eigenvalue kernel
     of :mod:`phugoid.core.modal.eigenvalues`, the naming rules of
@@ -44,7 +50,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from phugoid.core.modal import poly
+from phugoid.core.modal import compiled, poly
 from phugoid.core.modal.adjugate import adjugate_vectors
 from phugoid.core.modal.expand import pattern_of
 from phugoid.core.modal.eigenvalues import POLY_CHUNK, POLY_MIN_POINTS, _eig_one, eigvals4, numba_compile
@@ -215,6 +221,17 @@ def _modes_numba(A, V, axis, classify):
     codes = np.zeros((A.shape[0], 4), dtype=np.int8)
     ok = np.zeros(A.shape[0], dtype=np.bool_)
     kern(A, V, 0 if axis == "longitudinal" else 1, lam, codes, ok)
+    return _lapack_rest(A, V, lam, codes, ok, classify)
+
+
+def _modes_compiled(A, V, axis, classify):
+    """The C loop of :mod:`phugoid.core.modal.compiled` (the numba kernel's arithmetic), LAPACK for the rest."""
+    lam, codes, ok = compiled.modes_compiled(A, V, axis)
+    return _lapack_rest(A, V, lam, codes, ok, classify)
+
+
+def _lapack_rest(A, V, lam, codes, ok, classify):
+    """LAPACK eigenvalues and the classifiers for the matrices a compiled loop left (``~ok``)."""
     bad = np.flatnonzero(~ok)
     if bad.size:
         fin = np.isfinite(A[bad]).all(axis=(1, 2))
@@ -335,8 +352,8 @@ def modes4(A, V0, *, axis: str, backend: str = "auto"):
     V0 : array_like, shape (N,)
         Airspeed [m/s].
     axis : {"longitudinal", "lateral"}
-    backend : {"auto", "poly", "numpy", "numba"}
-        See the module docstring: ``"auto"`` is LAPACK below
+    backend : {"auto", "poly", "numpy", "numba", "compiled"}
+        See the module docstring: ``"auto"`` is the C kernel when it is built, else LAPACK below
         :data:`~phugoid.core.modal.eigenvalues.POLY_MIN_POINTS` matrices and
         ``"poly"`` (vectorised numpy) from there; ``"numba"`` one compiled
         loop; ``"numpy"`` LAPACK values and vectors.
@@ -354,8 +371,9 @@ def modes4(A, V0, *, axis: str, backend: str = "auto"):
 
     if axis not in ("longitudinal", "lateral"):
         raise DataError(f"axis must be 'longitudinal' or 'lateral', got {axis!r}")
-    if backend not in ("auto", "poly", "numba", "numpy"):
-        raise DataError(f"unknown eigenvalue backend {backend!r}; expected 'auto', 'poly', 'numba' or 'numpy'")
+    if backend not in ("auto", "poly", "numba", "numpy", "compiled"):
+        raise DataError(f"unknown eigenvalue backend {backend!r}; expected 'auto', 'poly', 'numba', 'numpy' "
+                        "or 'compiled'")
     A = np.ascontiguousarray(A, dtype=float)
     if A.ndim != 3 or A.shape[1:] != (4, 4):
         raise DataError(f"modes4 needs matrices of shape (N, 4, 4), got {A.shape}")
@@ -371,6 +389,12 @@ def modes4(A, V0, *, axis: str, backend: str = "auto"):
             return _modes_numba(A, V, axis, classify)
         except ImportError as exc:
             raise DataError("backend 'numba' needs numba: pip install 'phugoid[fast]'") from exc
+    if backend == "compiled" or (backend == "auto" and compiled.available()):
+        try:
+            return _modes_compiled(A, V, axis, classify)
+        except ImportError as exc:
+            raise DataError("backend 'compiled' needs the C kernel built at install: reinstall phugoid "
+                            "with a C compiler present (pip install -e . builds it)") from exc
     if backend == "numpy":
         lam = eigvals4(A, backend="numpy")
         return lam, classify(A, lam, V)

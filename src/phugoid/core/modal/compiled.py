@@ -1,0 +1,89 @@
+"""The compiled 4x4 mode kernel (``_cmodes.c``), called through :mod:`ctypes`.
+
+``pip install`` builds ``_cmodes`` when a C compiler is present (an optional extension in
+``pyproject.toml``: without a compiler the install goes on and this module reports the kernel
+unavailable).  The loop takes each matrix through the algorithm of :mod:`phugoid.core.modal.poly`
+written for one matrix: the characteristic polynomial by sums of principal minors and, from the
+same expansions on |A|, its rounding bounds; the approximate factorisation, two fixed-point
+sweeps and two Bairstow steps; the roots of both quadratic factors and the rounding and
+truncation tests of :func:`phugoid.core.modal.poly.factor_roots`; more Bairstow steps
+(:func:`~phugoid.core.modal.poly.refine_factor`) for a matrix that fails them; and a matrix that
+still fails is flagged for LAPACK.  Then the naming rules of :mod:`phugoid.core.modal.naming`
+as integer codes, with the adjugate eigenvectors where a rule needs one (as the numba kernel of
+:mod:`phugoid.core.modal.fused` writes them).  It needs no JIT: loading it costs about a
+millisecond, not numba's half-second import, so ``backend="auto"`` takes it for any batch.
+
+Set the environment variable ``PHUGOID_NO_COMPILED=1`` to ignore the built kernel (the tests use
+it to check the numpy paths).
+"""
+from __future__ import annotations
+
+import ctypes
+import importlib.util
+import os
+
+import numpy as np
+
+__all__ = ["available", "modes_compiled"]
+
+_LIB = None
+_TRIED = False
+
+
+def _load():
+    global _LIB, _TRIED
+    if _TRIED:
+        return _LIB
+    _TRIED = True
+    if os.environ.get("PHUGOID_NO_COMPILED", "") not in ("", "0"):
+        return None
+    spec = importlib.util.find_spec(__package__ + "._cmodes")
+    if spec is None or not spec.origin:
+        return None
+    try:
+        lib = ctypes.CDLL(spec.origin)
+        fn = lib.phugoid_modes4
+    except (OSError, AttributeError):
+        return None
+    p = ctypes.c_void_p
+    fn.argtypes = [p, p, ctypes.c_int64, ctypes.c_int, p, p, p]
+    fn.restype = None
+    _LIB = fn
+    return fn
+
+
+def available() -> bool:
+    """Whether the compiled kernel is built and loadable (and not switched off)."""
+    return _load() is not None
+
+
+def modes_compiled(A, V, axis: str):
+    """Eigenvalues, mode codes and success flags of N 4x4 matrices by the compiled loop.
+
+    Parameters
+    ----------
+    A : ndarray, shape (N, 4, 4), float64, C-contiguous
+        State matrices [SI].
+    V : ndarray, shape (N,), float64, contiguous
+        Airspeeds [m/s].
+    axis : {"longitudinal", "lateral"}
+
+    Returns
+    -------
+    lam : ndarray of complex, shape (N, 4)
+        Eigenvalues [1/s] where ``ok`` (zeros elsewhere).
+    codes : ndarray of int8, shape (N, 4)
+    ok : ndarray of bool, shape (N,)
+        False where the characteristic polynomial was not finite or Bairstow did not converge:
+        the caller takes those matrices to LAPACK.
+    """
+    fn = _load()
+    if fn is None:
+        raise ImportError("the compiled mode kernel (phugoid.core.modal._cmodes) is not built")
+    N = A.shape[0]
+    lam = np.zeros((N, 4), dtype=complex)
+    codes = np.zeros((N, 4), dtype=np.int8)
+    ok = np.zeros(N, dtype=np.bool_)
+    fn(A.ctypes.data, V.ctypes.data, N, 0 if axis == "longitudinal" else 1,
+       lam.ctypes.data, codes.ctypes.data, ok.ctypes.data)
+    return lam, codes, ok
