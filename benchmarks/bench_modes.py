@@ -16,7 +16,7 @@ Aircraft: the XV-5A (derivatives tabulated in Mach and altitude), longitudinal a
 The eigenvalues are checked equal (per system, largest difference over the largest magnitude
 below 1e-9) before timing.  Imports and the first ``sweep`` call at each N (the default backend
 runs the C kernel built at install, or vectorised numpy where it is not built; nothing is
-JIT-compiled; it includes anything loaded lazily on first use, the kernel's ctypes load among them) are printed on their own lines,
+JIT-compiled; it includes anything loaded lazily on first use, the kernel's import among them) are printed on their own lines,
 outside the timed regions.  Each ratio is python-control's time over phugoid's for the same N systems (medians
 of the same number of interleaved repetitions).
 

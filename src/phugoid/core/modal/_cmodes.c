@@ -1,7 +1,7 @@
 /*
  * Eigenvalues and mode codes of a stack of 4x4 state matrices: the compiled loop of
- * phugoid.core.modal.compiled (loaded with ctypes; built by `pip install` when a C compiler is
- * present, skipped otherwise).
+ * phugoid.core.modal.compiled (an optional extension module, built by `pip install` when a C
+ * compiler is present, skipped otherwise).
  *
  * Each matrix goes through the algorithm of phugoid/core/modal/poly.py written for one matrix:
  * the characteristic polynomial by principal minors and its rounding bounds, a quadratic factor by
@@ -11,7 +11,7 @@
  * phugoid.core.modal.naming as written for the numba kernel in fused.py (_modes_kernel_py), with
  * the adjugate eigenvector (_null_vector) where a rule needs one.
  *
- * No Python API is used beyond the module init that lets setuptools build this as an extension.
+ * One Python entry point, modes4, takes the arrays through the buffer protocol.
  */
 #include <Python.h>
 #include <math.h>
@@ -216,7 +216,7 @@ static void null_vector(const double *A, cplx lam, cplx *vec)
  * A: N x 16 doubles; V: N airspeeds [m/s]; axis 0 longitudinal, 1 lateral;
  * lam: N x 4 complex as 8 doubles (re, im) per matrix; codes: N x 4 int8; ok: N uint8.
  */
-void phugoid_modes4(const double *A, const double *V, int64_t N, int axis, double *lam, int8_t *codes,
+static void phugoid_modes4(const double *A, const double *V, int64_t N, int axis, double *lam, int8_t *codes,
                     uint8_t *ok)
 {
     int64_t k;
@@ -301,7 +301,42 @@ void phugoid_modes4(const double *A, const double *V, int64_t N, int axis, doubl
     }
 }
 
+/* modes4(A, V, axis, lam, codes, ok): the buffers as phugoid_modes4 takes them (C-contiguous float64
+ * A (N, 4, 4), V (N,), complex128 lam (N, 4), int8 codes (N, 4), bool ok (N,)); sizes checked */
+static PyObject *py_modes4(PyObject *self, PyObject *args)
+{
+    Py_buffer A, V, lam, codes, ok;
+    int axis;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "y*y*iw*w*w*", &A, &V, &axis, &lam, &codes, &ok)) return NULL;
+    Py_ssize_t N = V.len / (Py_ssize_t)sizeof(double);
+    PyObject *ret = NULL;
+    if (A.len != 16 * N * (Py_ssize_t)sizeof(double) || lam.len != 8 * N * (Py_ssize_t)sizeof(double)
+        || codes.len != 4 * N || ok.len != N) {
+        PyErr_SetString(PyExc_ValueError, "modes4: buffer sizes do not match N matrices");
+    } else {
+        Py_BEGIN_ALLOW_THREADS
+        phugoid_modes4((const double *)A.buf, (const double *)V.buf, (int64_t)N, axis, (double *)lam.buf,
+                       (int8_t *)codes.buf, (uint8_t *)ok.buf);
+        Py_END_ALLOW_THREADS
+        ret = Py_None;
+        Py_INCREF(ret);
+    }
+    PyBuffer_Release(&A);
+    PyBuffer_Release(&V);
+    PyBuffer_Release(&lam);
+    PyBuffer_Release(&codes);
+    PyBuffer_Release(&ok);
+    return ret;
+}
+
+static PyMethodDef cmodes_methods[] = {
+    {"modes4", py_modes4, METH_VARARGS, "modes4(A, V, axis, lam, codes, ok): eigenvalues and mode codes in place"},
+    {NULL, NULL, 0, NULL},
+};
+
 static struct PyModuleDef cmodes_module = {PyModuleDef_HEAD_INIT, "_cmodes",
-                                           "compiled 4x4 mode kernel (called through ctypes)", -1, NULL};
+                                           "compiled 4x4 mode kernel (phugoid.core.modal.compiled)", -1,
+                                           cmodes_methods};
 
 PyMODINIT_FUNC PyInit__cmodes(void) { return PyModule_Create(&cmodes_module); }

@@ -1,4 +1,4 @@
-"""The compiled 4x4 mode kernel (``_cmodes.c``), called through :mod:`ctypes`.
+"""The compiled 4x4 mode kernel (the extension module ``_cmodes``, source ``_cmodes.c``).
 
 ``pip install`` builds ``_cmodes`` when a C compiler is present (an optional extension in
 ``pyproject.toml``: without a compiler the install goes on and this module reports the kernel
@@ -18,38 +18,27 @@ it to check the numpy paths).
 """
 from __future__ import annotations
 
-import ctypes
-import importlib.util
 import os
 
 import numpy as np
 
 __all__ = ["available", "modes_compiled"]
 
-_LIB = None
+_KERNEL = None
 _TRIED = False
 
 
 def _load():
-    global _LIB, _TRIED
-    if _TRIED:
-        return _LIB
-    _TRIED = True
-    if os.environ.get("PHUGOID_NO_COMPILED", "") not in ("", "0"):
-        return None
-    spec = importlib.util.find_spec(__package__ + "._cmodes")
-    if spec is None or not spec.origin:
-        return None
-    try:
-        lib = ctypes.CDLL(spec.origin)
-        fn = lib.phugoid_modes4
-    except (OSError, AttributeError):
-        return None
-    p = ctypes.c_void_p
-    fn.argtypes = [p, p, ctypes.c_int64, ctypes.c_int, p, p, p]
-    fn.restype = None
-    _LIB = fn
-    return fn
+    global _KERNEL, _TRIED
+    if not _TRIED:
+        _TRIED = True
+        if os.environ.get("PHUGOID_NO_COMPILED", "") in ("", "0"):
+            try:
+                from phugoid.core.modal._cmodes import modes4 as kernel
+            except ImportError:
+                kernel = None
+            _KERNEL = kernel
+    return _KERNEL
 
 
 def available() -> bool:
@@ -77,13 +66,12 @@ def modes_compiled(A, V, axis: str):
         False where the characteristic polynomial was not finite or Bairstow did not converge:
         the caller takes those matrices to LAPACK.
     """
-    fn = _load()
-    if fn is None:
+    kernel = _KERNEL if _KERNEL is not None else _load()
+    if kernel is None:
         raise ImportError("the compiled mode kernel (phugoid.core.modal._cmodes) is not built")
     N = A.shape[0]
     lam = np.zeros((N, 4), dtype=complex)
-    codes = np.zeros((N, 4), dtype=np.int8)
-    ok = np.zeros(N, dtype=np.bool_)
-    fn(A.ctypes.data, V.ctypes.data, N, 0 if axis == "longitudinal" else 1,
-       lam.ctypes.data, codes.ctypes.data, ok.ctypes.data)
+    codes = np.empty((N, 4), dtype=np.int8)
+    ok = np.empty(N, dtype=np.bool_)
+    kernel(A, V, 0 if axis == "longitudinal" else 1, lam, codes, ok)
     return lam, codes, ok

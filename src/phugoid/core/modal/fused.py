@@ -232,6 +232,8 @@ def _modes_compiled(A, V, axis, classify):
 
 def _lapack_rest(A, V, lam, codes, ok, classify):
     """LAPACK eigenvalues and the classifiers for the matrices a compiled loop left (``~ok``)."""
+    if ok.all():
+        return lam, codes
     bad = np.flatnonzero(~ok)
     if bad.size:
         fin = np.isfinite(A[bad]).all(axis=(1, 2))
