@@ -18,9 +18,21 @@ it to check the numpy paths).
 """
 from __future__ import annotations
 
+import importlib
 import os
 
 import numpy as np
+
+
+def _extension():
+    """The extension module ``_cmodes`` (built by pip install where a C compiler is present), or None."""
+    try:
+        return importlib.import_module(__package__ + "._cmodes")
+    except ImportError:                    # pragma: no cover - no compiler at install
+        return None
+
+
+_cmodes = _extension()
 
 __all__ = ["available", "modes_compiled"]
 
@@ -32,12 +44,8 @@ def _load():
     global _KERNEL, _TRIED
     if not _TRIED:
         _TRIED = True
-        if os.environ.get("PHUGOID_NO_COMPILED", "") in ("", "0"):
-            try:
-                from phugoid.core.modal._cmodes import modes4 as kernel
-            except ImportError:
-                kernel = None
-            _KERNEL = kernel
+        if _cmodes is not None and os.environ.get("PHUGOID_NO_COMPILED", "") in ("", "0"):
+            _KERNEL = _cmodes.modes4
     return _KERNEL
 
 
