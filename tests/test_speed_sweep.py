@@ -357,7 +357,7 @@ def test_entry_builders_equal_the_dimensional_route():
     """level_*_entries equal core.derivatives + level_*_matrices (1e-13 relative, 1e-14 absolute)."""
     rng = np.random.default_rng(3)
     n = 64
-    lon_keys = ("CD_u", "CTx_u", "CD_alpha", "CD_q", "CL_u", "CL_alpha", "CL_q", "CL_alphadot", "Cm_u", "CmT_u",
+    lon_keys = ("CD_u", "CTx_u", "CD_alpha", "CD_q", "CD_alphadot", "CL_u", "CL_alpha", "CL_q", "CL_alphadot", "Cm_u", "CmT_u",
                 "Cm_alpha", "CmT_alpha", "Cm_q", "Cm_alphadot")
     nd = {k: rng.standard_normal(n) for k in lon_keys}
     q, V = 5000 + rng.random(n) * 20000, 80 + rng.random(n) * 200

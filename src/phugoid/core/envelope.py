@@ -242,7 +242,7 @@ def level_longitudinal_entries(cf, *, qS, V, c, CL1, CD1, Cm1, CmT1, mass, Iy, g
     ----------
     cf : mapping
         Nondimensional derivatives (``CD_u``, ``CTx_u``, ``CD_alpha``,
-        ``CD_q``, ``CL_u``, ``CL_alpha``, ``CL_q``, ``CL_alphadot``, ``Cm_u``,
+        ``CD_q``, ``CD_alphadot``, ``CL_u``, ``CL_alpha``, ``CL_q``, ``CL_alphadot``, ``Cm_u``,
         ``CmT_u``, ``Cm_alpha``, ``CmT_alpha``, ``Cm_q``, ``Cm_alphadot``;
         per rad, rates per c/2V), arrays of shape (n,) or floats.
     qS : ndarray, shape (n,), or float
@@ -283,6 +283,11 @@ def level_longitudinal_entries(cf, *, qS, V, c, CL1, CD1, Cm1, CmT1, mass, Iy, g
     a00 = k * (get("CTx_u", 0.0) - get("CD_u", 0.0)) * inv_m if ("CD_u" in cf or "CTx_u" in cf) else None
     a01 = -k * (get("CD_alpha", 0.0) - CL1) * inv_m
     a02 = -0.5 * kc * get("CD_q") * inv_m if "CD_q" in cf else None
+    if "CD_alphadot" in cf:                                # X_wdot = -qSc C_D_alphadot/(2 U1^2): u row += X_wdot w row / m
+        xwd = -0.5 * kc * get("CD_alphadot") / V * inv_m
+        a00 = (0.0 if a00 is None else a00) + xwd * w0
+        a01 = a01 + xwd * w1
+        a02 = (0.0 if a02 is None else a02) + xwd * w2
     cmu = get("Cm_u", 0.0) + get("CmT_u", 0.0) + 2.0 * (Cm1 + CmT1)
     Mu = kc * cmu
     Mw = kc * (get("Cm_alpha", 0.0) + get("CmT_alpha", 0.0))

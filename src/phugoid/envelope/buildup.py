@@ -55,7 +55,7 @@ __all__ = ["derivative_buildup", "USED_KEYS", "BUILDERS"]
 
 #: Nondimensional derivatives that enter each axis' state matrix.
 USED_KEYS = {
-    "longitudinal": ("CD_u", "CTx_u", "CD_alpha", "CD_q", "CL_u", "CL_alpha", "CL_q", "CL_alphadot", "Cm_u",
+    "longitudinal": ("CD_u", "CTx_u", "CD_alpha", "CD_q", "CD_alphadot", "CL_u", "CL_alpha", "CL_q", "CL_alphadot", "Cm_u",
                      "CmT_u", "Cm_alpha", "CmT_alpha", "Cm_q", "Cm_alphadot"),
     "lateral": ("CY_beta", "CY_p", "CY_r", "Cl_beta", "Cl_p", "Cl_r", "Cn_beta", "Cn_p", "Cn_r"),
 }
@@ -170,7 +170,11 @@ def derivative_buildup(aircraft: Aircraft, data: TableData, axes, mach, altitude
         st = lay.stack
         T1 = st[:, i_m, :] if st.shape[1] == 1 else (
             (1.0 - t_m)[:, None] * st[:, i_m, :] + t_m[:, None] * st[:, i_m + 1, :])
-        j_h1 = np.minimum(j_h + 1, st.shape[2] - 1)
+        if st.shape[2] > 1:                   # node weights (n_altitude_nodes, nH): 1 - s at j, s at j + 1
+            W_h = np.zeros((st.shape[2], H1.size))
+            cols = np.arange(H1.size)
+            W_h[j_h, cols] = 1.0 - s_h
+            W_h[j_h + 1, cols] = s_h          # axis_weights: j <= n - 2
     # per (Mach, altitude) point, then spread over weight and c.g.
     V2 = np.multiply.outer(M1, a_h).reshape(-1)
     rho2 = rho_h if nM == 1 else np.repeat(rho_h[None, :], nM, axis=0).reshape(-1)
@@ -196,8 +200,11 @@ def derivative_buildup(aircraft: Aircraft, data: TableData, axes, mach, altitude
             m0, m1 = p0 // nH, (p1 - 1) // nH + 1
             rows = T1[:, m0:m1]
             if st.shape[2] > 1:
-                vals = rows[:, :, j_h] * (1.0 - s_h)
-                vals += rows[:, :, j_h1] * s_h
+                # (1 - s) f_j + s f_j+1 summed node by node with each node's weight over the altitudes
+                # (zero away from its segments): the same floats as the gather, without it
+                vals = rows[:, :, 0, None] * W_h[0]
+                for jn in range(1, st.shape[2]):
+                    vals += rows[:, :, jn, None] * W_h[jn]
             else:
                 vals = np.repeat(rows, nH, axis=2)
             vals = vals.reshape(vals.shape[0], -1)[:, p0 - m0 * nH:p1 - m0 * nH]
