@@ -70,6 +70,18 @@ def test_random_matrices(axis):
     assert 0.9 < ok.mean() < 1.0, "most random matrices by the kernel, a few (clustered roots) by LAPACK"
 
 
+def test_random_longitudinal_layout_one_pair():
+    """Matrices with theta_dot = q (the longitudinal layout) and one complex pair: the kernel's 2 x 2 solve
+    for |u| : |w| of the pair's eigenvector names the pair as the adjugate route of the poly path does."""
+    rng = np.random.default_rng(11)
+    A = rng.normal(size=(4000, 4, 4))
+    A[:, 3] = (0.0, 0.0, 1.0, 0.0)
+    lam = np.linalg.eigvals(A)
+    one_pair = (np.abs(lam.imag) > 1e-6).sum(axis=1) == 2
+    assert one_pair.sum() > 500
+    _check(np.ascontiguousarray(A[one_pair]), np.full(int(one_pair.sum()), 60.0), "longitudinal", tol=1e-12)
+
+
 def test_repeated_defective_and_non_finite_matrices():
     A = np.array([np.diag([-1.0, -1.0, -2.0, -2.0]),
                   [[-1.0, 1.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, -3.0, 0.0], [0.0, 0.0, 0.0, -4.0]],

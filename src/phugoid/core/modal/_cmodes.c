@@ -212,6 +212,24 @@ static void null_vector(const double *A, cplx lam, cplx *vec)
     }
 }
 
+/* |u| and |w| (to a common factor) of the right eigenvector for the complex root z of a
+ * longitudinal matrix whose last row is theta_dot = q (0 0 1 0): with theta = 1, q = z and rows 0 and
+ * 1 of (A - z I) v = 0 a 2 x 2 system for (u, w), solved by Cramer's rule (the common determinant
+ * left out: only |u| : |w| is used).  Returns 0 (the caller takes the adjugate) for another last row
+ * or a 2 x 2 system too near singular to trust. */
+static int uw_ratio(const double *A, cplx z, double *au, double *aw)
+{
+    if (A[12] != 0.0 || A[13] != 0.0 || A[14] != 1.0 || A[15] != 0.0) return 0;
+    const cplx m00 = {A[0] - z.re, -z.im}, m01 = {A[1], 0.0}, m10 = {A[4], 0.0}, m11 = {A[5] - z.re, -z.im};
+    const cplx r0 = {-(A[2] * z.re + A[3]), -A[2] * z.im}, r1 = {-(A[6] * z.re + A[7]), -A[6] * z.im};
+    const cplx det = csub(cmul(m00, m11), cmul(m01, m10));
+    const double size = cabs_(m00) * cabs_(m11) + cabs_(m01) * cabs_(m10);
+    if (!(cabs_(det) > 1e-8 * size)) return 0;
+    *au = cabs_(csub(cmul(r0, m11), cmul(m01, r1)));
+    *aw = cabs_(csub(cmul(m00, r1), cmul(r0, m10)));
+    return isfinite(*au) && isfinite(*aw);
+}
+
 /*
  * A: N x 16 doubles; V: N airspeeds [m/s]; axis 0 longitudinal, 1 lateral;
  * lam: N x 4 complex as 8 doubles (re, im) per matrix; codes: N x 4 int8; ok: N uint8.
@@ -251,8 +269,12 @@ static void phugoid_modes4(const double *A, const double *V, int64_t N, int axis
             } else {
                 cplx z = row[iu0];
                 int is_ph;
-                null_vector(Ak, z, vec);
-                double au = cabs_(vec[0]), aw = cabs_(vec[1]), v0 = V[k];
+                double au, aw, v0 = V[k];
+                if (!uw_ratio(Ak, z, &au, &aw)) {
+                    null_vector(Ak, z, vec);
+                    au = cabs_(vec[0]);
+                    aw = cabs_(vec[1]);
+                }
                 if (isfinite(v0) && v0 > 0) {
                     is_ph = aw > 0 ? (au > aw) : 1;
                 } else {
