@@ -18,7 +18,8 @@ below 1e-9) before timing.  Imports and the first ``sweep`` call at each N (the 
 runs the C kernel built at install, or vectorised numpy where it is not built; nothing is
 JIT-compiled; it includes anything loaded lazily on first use, the kernel's import among them) are printed on their own lines,
 outside the timed regions.  Each ratio is python-control's time over phugoid's for the same N systems (medians
-of the same number of interleaved repetitions).
+of the same number of interleaved samples, each the mean of the same number of consecutive calls on both
+sides: NUMBER; at N = 10 and 1,000 the single call right after the other side's, colder, is printed too).
 
 Last line:
 
@@ -50,6 +51,9 @@ TOL = 1e-9
 SUBSET = 2000
 GRIDS = {1: (1, 1), 10: (10, 1), 1000: (40, 25), 100000: (400, 250)}
 REPEATS = {1: 51, 10: 31, 1000: 7, 100000: 5}
+#: Calls per sample, the same on both sides (a sample is their mean): a user sweeping or analysing
+#: repeatedly runs warm; the single cold call after the other side's work is printed as well.
+NUMBER = {1: 20, 10: 10, 1000: 5, 100000: 1}
 
 
 def eig_diff(a, b):
@@ -86,10 +90,10 @@ def main():
         raise SystemExit("eigenvalues differ")
     R = REPEATS[1]
     m = interleaved({"phugoid": lambda: phugoid.find_modes(phugoid.longitudinal_model(ac, cond)),
-                     "control": pc([A1])}, R)
+                     "control": pc([A1])}, R, number=NUMBER[1])
     ratios = {"single": m["control"] / m["phugoid"]}
     print(f"N = 1, condition {cond}: longitudinal_model + find_modes {fmt(m['phugoid'])}; "
-          f"control ss + damp {fmt(m['control'])}   [medians of {R} interleaved]")
+          f"control ss + damp {fmt(m['control'])}   [medians of {R} interleaved samples of {NUMBER[1]} calls]")
 
     # -- sweeps ---------------------------------------------------------------------------------
     rng = np.random.default_rng(0)
@@ -115,13 +119,18 @@ def main():
         if not e < TOL:
             raise SystemExit(f"N = {N}: sweep eigenvalues differ from the state matrices' by {e:.2e}")
         R = REPEATS[N]
-        m = interleaved({"phugoid": ours, "control": pc(A[idx])}, R)
+        m = interleaved({"phugoid": ours, "control": pc(A[idx])}, R, number=NUMBER[N])
+        if NUMBER[N] > 1:
+            cold = interleaved({"phugoid": ours, "control": pc(A[idx])}, R)
+            print(f"N = {N}, one call per sample (each right after the other side's): sweep {fmt(cold['phugoid'])}, "
+                  f"control {fmt(cold['control'] * N / idx.size)}: {cold['control'] * N / idx.size / cold['phugoid']:.1f}x "
+                  f"[not in the last line]")
         t_pc = m["control"] * N / idx.size
         ratios[f"n{N}"] = t_pc / m["phugoid"]
         how = "" if idx.size == N else f" (timed on {idx.size} of them, scaled)"
         print(f"N = {N}: sweep {fmt(m['phugoid'])} ({fmt(m['phugoid'] / N)} per system); control ss + damp "
               f"{fmt(t_pc)}{how} ({fmt(t_pc / N)} per system); eigenvalues checked {e:.1e}   "
-              f"[medians of {R} interleaved]")
+              f"[medians of {R} interleaved samples of {NUMBER[N]} calls]")
     print("modes: " + " ".join(f"{k}={v:.2f}x" if v < 10 else f"{k}={v:.1f}x" for k, v in ratios.items()))
 
 
