@@ -46,7 +46,7 @@ def test_approx_json_shape_and_table_4_2(capsys):
 
 def test_approx_table_and_lateral(capsys):
     rc, out, _ = run(capsys, "approx", "boeing747", "-c", "cruise_high")
-    assert rc == 0 and "wn err %" in out and "lanchester" in out
+    assert rc == 0 and "omega_n error [%]" in out and "lanchester" in out
     d = run_json(capsys, "approx", "xv5a", "-c", "m06_sl", "--axes", "lateral")
     assert {a["method"] for a in d["approximations"]} == {"literal", "residual", "ratio", "beta_r", "beta_p_r"}
     assert all("tau_s" in a for a in d["approximations"] if a["mode"] in ("roll", "spiral"))
@@ -63,7 +63,7 @@ def test_tf_json_shape(capsys):
     assert isinstance(docs, list) and {x["output"] for x in docs} >= {"u", "alpha", "q", "theta", "gamma"}
     lat = run_json(capsys, "tf", "xv5a", "-c", "m06_sl", "--output", "phi", "--input", "aileron")
     assert lat["output"] == "phi" and lat["units"]["output"] == "rad"
-    w = run_json(capsys, "tf", "boeing747", "-c", "cruise_high", "--output", "u", "--input", "wind_V")
+    w = run_json(capsys, "tf", "boeing747", "-c", "cruise_high", "--output", "u", "--input", "wind_V", "--units", "SI")
     assert w["dc_gain"] == pytest.approx(1.0, rel=1e-6) and w["units"]["input"] == "m/s"
 
 

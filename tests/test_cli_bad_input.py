@@ -50,8 +50,9 @@ for _k in ("PYTHONWARNINGS", "PHUGOID_DEBUG"):
 FORK = hasattr(os, "fork") and not os.environ.get("PHUGOID_CLI_TEST_SUBPROCESS")
 
 #: Every sub-command of ``phugoid``; ``test_table_covers_every_subcommand`` keeps it complete.
-SUBCOMMANDS = ("approx", "bode", "gust", "import", "linearize", "list", "locus", "modes", "plot", "qualities",
-               "replay", "report", "routh", "sensitivity", "simulate", "study", "tf", "trim")
+SUBCOMMANDS = ("approx", "bode", "explore", "gust", "import", "linearize", "list", "locus", "modes", "plot",
+               "qualities", "replay", "report", "routh", "sensitivity", "simulate", "study", "sweep", "tf", "trim",
+               "uncertainty")
 
 #: A non-finite number as printed by Python, numpy or json ("nan", "-inf", "NaN", "Infinity").
 NONFINITE = re.compile(r"(?<![\w.])[-+]?(nan|inf|infinity)(?![\w])", re.IGNORECASE)
@@ -222,6 +223,15 @@ case("study-avl-unknown-surface", "study", AVL_GEO, "--alpha-deg", "3", "--vary"
      must_fail=True)
 case("study-avl-parameter-not-avl-aircraft", *STUDY, "--vary", "avl:xcg=0.2,0.3", must_fail=True)
 case("study-vary2-nan", *STUDY, "--vary", "airspeed=200:260:30", "--vary2", "altitude=nan", must_fail=True)
+# explore and sweep: only failing cases (a successful explore would serve until stopped)
+case("explore-unknown-aircraft", "explore", "nosuch", "--no-browser", must_fail=True)
+case("explore-bad-port", "explore", *B747, "--port", "70000", "--no-browser", must_fail=True)
+case("uncertainty-zero-samples", "uncertainty", *B747, "--samples", "0", must_fail=True)
+case("uncertainty-negative-sigma", "uncertainty", *B747, "--sigma-pct", "-5", must_fail=True)
+case("sweep-zero-step", "sweep", "xv5a", "--mach", "0.3:0.9:0", "--altitude-ft", "0", "--out", "e.nc", must_fail=True)
+case("sweep-no-altitude", "sweep", "xv5a", "--mach", "0.5", "--out", "e.nc", must_fail=True)
+case("sweep-negative-workers", "sweep", "xv5a", "--mach", "0.5", "--altitude-ft", "0", "--workers", "-1",
+     "--out", "e.nc", must_fail=True)
 case("study-vary2-same-parameter", *STUDY, "--vary", "airspeed=200:260:30", "--vary2", "airspeed=210,220")
 case("study-unknown-hold", *STUDY, "--vary", "altitude=10000,12000", "--hold", "nosuch", must_fail=True)
 case("study-missing-vary", *STUDY, must_fail=True)

@@ -144,7 +144,7 @@ def test_psd_figure_structure():
 def test_cli_simulate_turbulence(tmp_path, extra):
     out = tmp_path / "s.csv"
     argv = ["simulate", "boeing747", "-c", "cruise_low", "--turbulence", "moderate", "--seed", "1", "--t-end", "20",
-            "--out", str(out), *extra]
+            "--units", "SI", "--out", str(out), *extra]
     assert main(argv) == 0
     a = np.genfromtxt(out, delimiter=",", names=True)
     assert main(argv) == 0

@@ -116,6 +116,6 @@ def test_cli_axis_without_data_is_omitted(run_cli):
 
 def test_cli_table_and_list(run_cli):
     code, out, _ = run_cli("modes", "bizjet", "--condition", "cruise")
-    assert code == 0 and "short_period" in out and "wn [rad/s]" in out
+    assert code == 0 and "short_period" in out and "omega_n [rad/s]" in out
     code, out, _ = run_cli("list")
     assert code == 0 and all(n in out for n in ("boeing747", "bizjet", "xv5a", "cruise_high", "m08_20k"))

@@ -110,3 +110,37 @@ def test_dpi_help_states_default(run_cli):
     assert code == 0
     assert "--dpi N" in out and "default 150" in out
     assert "FILE_longitudinal" in out
+
+
+@pytest.mark.parametrize("argv, flag", [
+    (("plot", "poles", *B747), "--out"),
+    (("simulate", *B747, "--input", "doublet", "--amplitude-deg", "1", "--t-end", "5", "--out", "{d}/s.csv"),
+     "--plot"),
+    (("study", *B747, "--vary", "airspeed=200:260:30"), "--plot"),
+    (("bode", *B747, "--output", "q", "--input", "elevator"), "--plot"),
+    (("locus", *B747, "--loop", "q:elevator", "--gains", "0:2:5"), "--plot"),
+    (("gust", *B747), "--psd-plot"),
+], ids=["plot", "simulate", "study", "bode", "locus", "gust"])
+def test_every_figure_command_takes_figure_format(run_cli, tmp_path, argv, flag):
+    """Issue 15: --figure-format svg|png on every command that saves a figure; the default is the file's
+    extension; an extension that contradicts --figure-format is refused in one line (exit 2), nothing
+    written."""
+    argv = [a.format(d=tmp_path) for a in argv]
+    code, _, err = run_cli(*argv, flag, str(tmp_path / "f.svg"), "--figure-format", "svg")
+    assert code == 0, err
+    assert (tmp_path / "f.svg").read_text(encoding="utf-8").lstrip().startswith("<?xml")
+    code, _, err = run_cli(*argv, flag, str(tmp_path / "g.svg"))           # from the extension
+    assert code == 0, err
+    assert (tmp_path / "g.svg").read_bytes().lstrip().startswith(b"<?xml")
+    before = sorted(p.name for p in tmp_path.iterdir())
+    code, out, err = run_cli(*argv, flag, str(tmp_path / "h.png"), "--figure-format", "svg")
+    assert code == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "--figure-format" in lines[0] and ".png" in lines[0] and "error" in lines[0], err
+    assert sorted(p.name for p in tmp_path.iterdir()) == before              # nothing written
+
+
+def test_bad_figure_format_one_line_exit_2(run_cli, tmp_path):
+    code, _, err = run_cli("plot", "poles", *B747, "--out", str(tmp_path / "p.png"), "--figure-format", "gif")
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "--figure-format" in err
+    assert not list(tmp_path.iterdir())

@@ -19,6 +19,7 @@ from phugoid.core import inputs as I  # noqa: E402
 from phugoid.errors import PhugoidError  # noqa: E402
 from phugoid.linear.model import LinearModel  # noqa: E402
 from phugoid.plotting import mode_shape_plot, overlay_plot, pole_map_plot, time_history_plot  # noqa: E402
+from phugoid.plotting.time_history import B747_STUDY_VARIABLES  # noqa: E402
 from phugoid.linear.response import simulate_linear  # noqa: E402
 
 BASELINE = Path(__file__).parent / "baseline"
@@ -46,34 +47,65 @@ def _visible_axes(fig):
     return [ax for ax in fig.axes if ax.get_visible()]
 
 
-def test_time_history_grid_like_the_747_study(th747):
+def _ylabel(ax):
+    return ax.get_ylabel().replace("\n", " ")
+
+
+def test_time_history_stacks_every_variable_on_one_time_axis(th747):
+    """Issue 15: one column on a shared time axis, the input on top, then every state and output (q, gamma
+    and n_z included), time tick labels on the bottom panel only, titled aircraft, condition and input."""
     fig = time_history_plot(th747, decimate_to=None)       # every sample (the default decimates: below)
     axes = _visible_axes(fig)
-    assert len(axes) == 4
-    ylabels = [ax.get_ylabel() for ax in axes]
-    assert ylabels == ["Angle of attack α [deg]", "Axial speed change u [m/s]", "Pitch angle θ [deg]",
-                       "Elevator δe [deg]"]
+    assert [_ylabel(ax) for ax in axes] == [
+        "Elevator δe [deg]", "Axial speed change u [m/s]", "Angle of attack α [deg]", "Pitch rate q [deg/s]",
+        "Pitch angle θ [deg]", "Flight-path angle γ [deg]", "Normal load factor Δn_z [g]", "Altitude change h [m]"]
+    assert "stabilizer" in th747 and not any("Stabilizer" in _ylabel(ax) for ax in axes)   # never moved
+    assert fig._suptitle.get_text() == "boeing747, condition cruise_high: elevator input"
+    assert all(ax.get_shared_x_axes().joined(axes[0], ax) for ax in axes)
+    assert [ax.get_xlabel() for ax in axes] == [""] * 7 + ["Time [s]"]
+    shown = [any(t.get_visible() for t in ax.get_xticklabels()) and ax.xaxis.get_tick_params()["labelbottom"]
+             for ax in axes]
+    assert shown == [False] * 7 + [True]
+    x0 = [ax.get_position().x0 for ax in axes]
+    assert max(x0) - min(x0) < 1e-9                            # one column
+    ys = [ax.get_position().y0 for ax in axes]
+    assert ys == sorted(ys, reverse=True)                       # top to bottom in that order
     for ax in axes:
-        assert ax.get_xlabel() == "Time [s]"
         assert len(ax.get_lines()) == 1
     # angles are drawn in degrees
-    np.testing.assert_allclose(axes[0].get_lines()[0].get_ydata(), np.degrees(th747["alpha"]))
-    np.testing.assert_allclose(axes[3].get_lines()[0].get_ydata(), np.degrees(th747["elevator"]))
+    np.testing.assert_allclose(axes[2].get_lines()[0].get_ydata(), np.degrees(th747["alpha"]))
+    np.testing.assert_allclose(axes[0].get_lines()[0].get_ydata(), np.degrees(th747["elevator"]))
     imp = time_history_plot(th747, units="imperial", decimate_to=None)
-    assert _visible_axes(imp)[1].get_ylabel() == "Axial speed change u [ft/s]"
+    assert _ylabel(_visible_axes(imp)[1]) == "Axial speed change u [ft/s]"
     np.testing.assert_allclose(_visible_axes(imp)[1].get_lines()[0].get_ydata(), th747["u"] / 0.3048)
+    # Gehlot et al. (2019)'s four panels, in their order, on request
+    four = _visible_axes(time_history_plot(th747, B747_STUDY_VARIABLES))
+    assert [_ylabel(a).split(" [")[0] for a in four] == ["Angle of attack α", "Axial speed change u",
+                                                         "Pitch angle θ", "Elevator δe"]
 
 
-def test_time_history_substitutes_V_for_u_and_checks_names():
+def test_time_history_panels_and_names():
     t = np.arange(0, 60.001, 0.05)
     th = simulate_linear(BIZJET, t, {"elevator": I.doublet(t, amplitude=-0.01, start=1, width=1)})
     axes = _visible_axes(time_history_plot(th))
-    assert [a.get_ylabel().split(" [")[0] for a in axes] == ["Angle of attack α", "Airspeed change V",
-                                                             "Pitch angle θ", "Elevator δe"]
+    names = [_ylabel(a).split(" [")[0] for a in axes]
+    assert names[:6] == ["Elevator δe", "Airspeed change V", "Angle of attack α", "Pitch rate q", "Pitch angle θ",
+                         "Flight-path angle γ"]
+    assert "Throttle δT" not in names                           # not moved: no panel
+    assert fig_title(th) == "bizjet"                             # a name without "/COND": the title as it is
     three = _visible_axes(time_history_plot(th, ["q", "gamma", "theta"], ncols=3))
-    assert [a.get_ylabel() for a in three][0] == "Pitch rate q [deg/s]"
+    assert [_ylabel(a) for a in three][0] == "Pitch rate q [deg/s]"
     with pytest.raises(PhugoidError, match="no variable 'beta'"):
         time_history_plot(th, ["beta"])
+    free = simulate_linear(BIZJET, t, x0={"q": 0.01}, name="bizjet/cruise")
+    assert fig_title(free) == "bizjet, condition cruise: free response"
+    assert all("δ" not in _ylabel(a) for a in _visible_axes(time_history_plot(free)))   # no input moves
+
+
+def fig_title(history):
+    from phugoid.plotting.time_history import history_title
+
+    return history_title(history)
 
 
 def test_overlay_exact_vs_approximation():
@@ -87,11 +119,14 @@ def test_overlay_exact_vs_approximation():
     assert len(axes) == 4
     counts = [len(a.get_lines()) for a in axes]
     assert counts == [1, 1, 2, 2]            # the approximation has no V, gamma
-    labels = [tx.get_text() for tx in axes[0].get_legend().get_texts()]
-    assert labels == ["4th order"]
+    # one legend, outside the panels (under the title), naming every history once
+    assert [a.get_legend() for a in axes] == [None] * 4
+    (legend,) = fig.legends
+    assert [tx.get_text() for tx in legend.get_texts()] == ["4th order", "2nd order (short period)"]
     labels_q = [ln.get_label() for ln in axes[2].get_lines()]
     assert labels_q == ["4th order", "2nd order (short period)"]
-    assert all(a.get_xlabel() == "Time [s]" for a in axes)
+    assert [a.get_xlabel() for a in axes] == ["", "", "", "Time [s]"]
+    assert all(ax.get_shared_x_axes().joined(axes[0], ax) for ax in axes)
     with pytest.raises(PhugoidError, match="labels"):
         overlay_plot([full, sp], labels=["one"])
 
@@ -116,8 +151,8 @@ def test_pole_map_overlay_of_approximations():
     full = phugoid.find_modes(BIZJET)
     ph = phugoid.find_modes(BIZJET.submodel(("V", "gamma")))
     fig = pole_map_plot([full, ph], labels=["4th order", "phugoid approx."], zoom=None)
-    ax = _visible_axes(fig)[0]
-    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["4th order", "phugoid approx."]
+    (legend,) = fig.legends                   # under the title, off the poles
+    assert [t.get_text() for t in legend.get_texts()] == ["4th order", "phugoid approx."]
 
 
 def test_mode_shape_phasors(b747):
@@ -141,7 +176,7 @@ def test_matplotlib_is_imported_lazily():
 
 
 def test_baseline_image_time_history(tmp_path):
-    """Regression: the bizjet doublet grid drawn as when the baseline was made
+    """Regression: the bizjet doublet stack (issue 15 layout) drawn as when the baseline was made
     (tests/baseline/time_history_bizjet.png); RMS pixel difference <= 8 of 255
     so font-rendering differences between machines pass but a changed curve,
     label or layout fails.  Regenerate with PHUGOID_UPDATE_BASELINE=1."""
@@ -150,7 +185,7 @@ def test_baseline_image_time_history(tmp_path):
                          name="bizjet doublet")
     with matplotlib.rc_context(matplotlib.rcParamsDefault):
         matplotlib.rcParams["font.family"] = "DejaVu Sans"
-        fig = time_history_plot(th, figsize=(7, 4.5))
+        fig = time_history_plot(th)          # the default size: 7.5 in wide, 1.25 in a panel
         actual = tmp_path / "time_history_bizjet.png"
         fig.savefig(actual, dpi=60)
     expected = BASELINE / "time_history_bizjet.png"

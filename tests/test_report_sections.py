@@ -52,7 +52,8 @@ def test_select_sections():
     assert select_sections("all") == tuple(SECTIONS)
     # the report's order whatever the order given, each once, spaces and case ignored
     assert select_sections(" Gust, frequency,gust ") == ("frequency", "gust")
-    assert select_sections(["default", "feedback"]) == tuple(n for n in SECTIONS if n != "frequency" and n != "gust")
+    assert select_sections(["default", "feedback"]) == tuple(n for n in SECTIONS
+                                                             if n not in ("frequency", "gust", "uncertainty"))
     for bad in ("nosuch", "frequency,nosuch", "", " , "):
         with pytest.raises(DataError) as exc:
             select_sections(bad)

@@ -405,7 +405,7 @@ def _cli(*argv):
 def test_cli_simulate_doublet_csv(tmp_path, capsys):
     out = tmp_path / "results.csv"
     rc = _cli("simulate", "boeing747", "--condition", "cruise_high", "--input", "doublet", "--amplitude-deg", "2",
-              "--start", "5", "--width", "1", "--t-end", "300", "--out", str(out))
+              "--start", "5", "--width", "1", "--t-end", "300", "--units", "SI", "--out", str(out))
     assert rc == 0
     header = out.read_text().splitlines()[0].split(",")
     assert header[:5] == ["t_s", "u_mps", "alpha_deg", "q_degps", "theta_deg"] and "de_deg" in header

@@ -136,7 +136,8 @@ def test_closed_form_elimination_equals_a_general_solve():
     A, B = CL.longitudinal_matrices(d, mass=m, Iy=Iy, U0=U0, W0=W0, theta0=th, g=g, controls=("de", "dT"))
     z, one = np.zeros(n), np.ones(n)
     E_ = np.stack([np.stack(row, -1) for row in (
-        [m, -d["Xw_dot"], z, z], [z, m - d["Zw_dot"], z, z], [z, -d["Mw_dot"], Iy, z], [z, z, z, one])], -2)
+        [m - d["Xu_dot"], -d["Xw_dot"], z, z], [-d["Zu_dot"], m - d["Zw_dot"], z, z],
+        [-d["Mu_dot"], -d["Mw_dot"], Iy, z], [z, z, z, one])], -2)
     A0 = np.stack([np.stack(row, -1) for row in (
         [d["Xu"], d["Xw"], d["Xq"] - m * W0, -m * g * np.cos(th)],
         [d["Zu"], d["Zw"], d["Zq"] + m * U0, -m * g * np.sin(th)],

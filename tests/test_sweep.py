@@ -299,7 +299,7 @@ def test_envelope_plot_structure(xv5a):
     axes = fig.get_axes()
     assert len(axes) == 2
     assert axes[0].get_xlabel() == "Mach number M [-]" and "[rad/s]" in axes[0].get_ylabel()
-    assert [t.get_text() for t in axes[0].get_legend().get_texts()] == ["S.L.", "20,000 ft", "40,000 ft"]
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == ["S.L.", "20,000 ft", "40,000 ft"]
     # the file's category B: Level-1 short-period damping floor 0.30 (MIL-F-8785C Table IV)
     assert any(abs(l.get_ydata()[0] - 0.30) < 1e-12 for l in axes[1].get_lines() if len(l.get_ydata()) == 2)
     assert len(envelope_plot(res, "dutch_roll").get_axes()) == 3

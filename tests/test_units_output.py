@@ -191,3 +191,106 @@ def test_every_criterion_has_a_unit():
     assert CRITERION_UNITS["bandwidth"] == "rad/s"       # MIL-STD-1797A omega_BW
     assert r.units() == {c.criterion: c.unit for c in r.modes}
     assert "unit" in r.table().splitlines()[1]
+
+
+# --- every command follows the file unless --units says otherwise ------------------
+# Consistency checks: the same number in the two systems differs by the exact NIST SP 811 factor
+# (1 ft = 0.3048 m, 1 lbf = 4.4482216152605 N), to the digits the command prints.
+def _rows(out):
+    return {l.split()[0]: l.split()[1:] for l in out.splitlines() if l.startswith("  ") and len(l.split()) >= 3}
+
+
+def test_trim_follows_the_file_and_reads_speed_in_it(run_cli):
+    code, imp, err = run_cli("trim", "boeing747", "-c", "cruise_high")
+    assert code == 0, err
+    r = _rows(imp)
+    # the 747 file gives V = 871 ft/s at 40,000 ft (Gehlot et al. (2019)); trim echoes them in ft
+    assert r["V"] == ["871", "ft/s"] and r["h"] == ["40000", "ft"] and r["thrust"][1] == "lbf"
+    code, si, _ = run_cli("trim", "boeing747", "-c", "cruise_high", "--units", "SI")
+    s = _rows(si)
+    assert s["V"][1] == "m/s" and float(s["V"][0]) == pytest.approx(871 * FT, rel=1e-6)
+    assert float(s["thrust"][0]) == pytest.approx(float(r["thrust"][0]) * LBF, rel=1e-5)
+    # --speed is read in the output system: 850 ft/s and 850 * 0.3048 m/s are the same trim
+    _, a, _ = run_cli("trim", "boeing747", "-c", "cruise_high", "--speed", "850")
+    _, b, _ = run_cli("trim", "boeing747", "-c", "cruise_high", "--speed", str(850 * FT), "--units", "SI")
+    assert _rows(a)["alpha"] == _rows(b)["alpha"]
+    d = json.loads(run_cli("trim", "boeing747", "-c", "cruise_high", "--format", "json")[1])
+    assert d["units"] == "imperial" and d["V_ftps"] == pytest.approx(d["V_mps"] / FT, rel=1e-12)
+
+
+def test_simulate_csv_follows_the_file(run_cli, tmp_path):
+    cols = {}
+    for units in (None, "SI"):
+        out = tmp_path / f"{units}.csv"
+        argv = ["simulate", "boeing747", "-c", "cruise_high", "--input", "doublet", "--amplitude-deg", "1",
+                "--t-end", "20", "--out", str(out)] + (["--units", units] if units else [])
+        code, _, err = run_cli(*argv)
+        assert code == 0, err
+        lines = out.read_text().splitlines()
+        head = lines[0].split(",")
+        cols[units] = dict(zip(head, map(float, lines[-1].split(","))))
+    assert "u_ftps" in cols[None] and "u_mps" in cols["SI"]
+    assert cols[None]["u_ftps"] == pytest.approx(cols["SI"]["u_mps"] / FT, rel=1e-8)
+
+
+def test_tf_gain_of_a_speed_output(run_cli):
+    docs = {}
+    for units in ("imperial", "SI"):
+        code, out, err = run_cli("tf", "boeing747", "-c", "cruise_high", "-y", "u", "-u", "elevator",
+                                 "--format", "json", "--units", units)
+        assert code == 0, err
+        docs[units] = json.loads(out)
+    assert docs["imperial"]["units"]["gain"] == "(ft/s)/(rad)" and docs["SI"]["units"]["gain"] == "(m/s)/(rad)"
+    assert docs["imperial"]["dc_gain"] == pytest.approx(docs["SI"]["dc_gain"] / FT, rel=1e-9)
+    assert docs["imperial"]["zeros"] == docs["SI"]["zeros"]
+    code, out, _ = run_cli("tf", "boeing747", "-c", "cruise_high", "-y", "u", "-u", "elevator")
+    assert "imperial units" in out and "[(ft/s)/(rad)]" in out and "[ft/s])" in out
+
+
+def test_bode_gain_of_a_speed_output(run_cli):
+    def first_gain(*extra):
+        code, out, err = run_cli("bode", "boeing747", "-c", "cruise_high", "-y", "u", "-u", "elevator", *extra)
+        assert code == 0, err
+        return float(out.splitlines()[3].split()[1])
+    # 20 log10(1/0.3048) = 10.3197 dB between ft/s and m/s
+    assert first_gain() - first_gain("--units", "SI") == pytest.approx(20 * math.log10(1 / FT), abs=2e-4)
+
+
+def test_gust_follows_the_file(run_cli):
+    code, imp, err = run_cli("gust", "boeing747", "-c", "cruise_high")
+    assert code == 0, err
+    code, si, _ = run_cli("gust", "boeing747", "-c", "cruise_high", "--units", "SI")
+    assert "h 40000 ft" in imp and "ft/s" in imp and " m/s" not in imp and "ft" not in si
+    u_imp = next(l for l in imp.splitlines() if l.split()[:1] == ["u"]).split()
+    u_si = next(l for l in si.splitlines() if l.split()[:1] == ["u"]).split()
+    assert (u_imp[2], u_si[2]) == ("ft/s", "m/s") and float(u_imp[1]) == pytest.approx(float(u_si[1]) / FT, rel=1e-4)
+
+
+def test_linearize_in_the_file_units(run_cli):
+    docs = {u: json.loads(run_cli("linearize", "boeing747", "-c", "cruise_high", "--format", "json",
+                                  "--units", u)[1]) for u in ("imperial", "SI")}
+    i = docs["SI"]["states"].index("V")
+    g = docs["SI"]["states"].index("gamma")
+    assert docs["imperial"]["state_units"][i] == "ft/s" and docs["SI"]["state_units"][i] == "m/s"
+    # dV_dot/dgamma = -g: in ft/s^2 = (m/s^2) / 0.3048; the eigenvalues are the same in both
+    assert docs["imperial"]["F"][i][g] == pytest.approx(docs["SI"]["F"][i][g] / FT, rel=1e-12)
+    flat = {u: [x for ev in d["eigenvalues"] for x in ev] for u, d in docs.items()}
+    assert flat["imperial"] == pytest.approx(flat["SI"], rel=1e-9, abs=1e-12)
+
+
+def test_sensitivity_values_in_the_file_units(run_cli):
+    docs = {u: json.loads(run_cli("sensitivity", "boeing747", "-c", "cruise_high", "--kind", "physical",
+                                  "--format", "json", "--units", u)[1]) for u in ("imperial", "SI")}
+    v = {u: next(s for s in d["sensitivities"] if s["parameter"] == "V") for u, d in docs.items()}
+    assert (v["imperial"]["unit"], v["SI"]["unit"]) == ("ft/s", "m/s")
+    assert v["imperial"]["value"] == pytest.approx(v["SI"]["value"] / FT, rel=1e-5)
+    assert v["imperial"]["dzeta_dlnp"] == pytest.approx(v["SI"]["dzeta_dlnp"], rel=1e-5)   # p dzeta/dp
+
+
+def test_file_units_of_jsbsim_and_avl():
+    from phugoid.cli.common import file_units
+
+    ac = phugoid.load_aircraft("bizjet")
+    assert file_units(ac) == "SI" and file_units(phugoid.load_aircraft("xv5a")) == "imperial"
+    assert file_units(ac, "jsbsim:c172x") == "imperial"      # JSBSim's XML: ft, lbf, slug
+    assert file_units(ac, "wing.avl") == "SI"                # AVL lengths read in metres

@@ -23,7 +23,8 @@ def main():
 
     # the Boeing 747 study's grid: the 747 at cruise-high after the study's manoeuvre 1
     t, de = b747_study_maneuver("b747-study-1")
-    th = simulate_linear(lon, t, {"elevator": de}, name="Boeing 747 cruise_high, b747-study-1 (single doublet impulse)")
+    th = simulate_linear(lon, t, {"elevator": de},
+                         name="Boeing 747, condition cruise_high: b747-study-1 (single doublet impulse)")
     time_history_plot(th, units="imperial").savefig(HERE / "b747_study_1.png", dpi=DPI)
 
     modes = phugoid.find_modes(lon)
@@ -38,12 +39,12 @@ def main():
     sp = simulate_linear(bj.submodel(("q", "alpha")), t_sp, x0={"alpha": np.radians(1)},
                          name="2nd order: short period")
     overlay_plot([full, sp], ["q", "alpha"], title="Bizjet, α(0) = 1 deg, 0-6 s",
-                 figsize=(7.5, 2.8)).savefig(HERE / "bizjet_short_period_overlay.png", dpi=DPI)
+                 figsize=(7.5, 3.6)).savefig(HERE / "bizjet_short_period_overlay.png", dpi=DPI)
     t_ph = np.arange(0, 100.0001, 0.05)
     full = simulate_linear(bj, t_ph, x0={"V": 1.0}, name="4th order")
     ph = simulate_linear(bj.submodel(("V", "gamma")), t_ph, x0={"V": 1.0}, name="2nd order: phugoid")
     overlay_plot([full, ph], ["V", "gamma"], title="Bizjet, V(0) = 1 m/s, 0-100 s",
-                 figsize=(7.5, 2.8)).savefig(HERE / "bizjet_phugoid_overlay.png", dpi=DPI)
+                 figsize=(7.5, 3.6)).savefig(HERE / "bizjet_phugoid_overlay.png", dpi=DPI)
 
 
 if __name__ == "__main__":

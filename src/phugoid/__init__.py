@@ -73,9 +73,18 @@ _LAZY = {
     "sweep": "phugoid.envelope.sweep",
     "SweepResult": "phugoid.envelope.result",
     "parameter_study": "phugoid.envelope.study",
+    "sweep_grid": "phugoid.envelope.parallel_sweep",
+    "run_tasks": "phugoid.envelope.executor",
+    "open_executor": "phugoid.envelope.executor",
+    "chunk_seeds": "phugoid.envelope.executor",
+    "TaskFailure": "phugoid.envelope.executor",
+    "monte_carlo": "phugoid.envelope.uncertainty",
+    "uncertainty_envelope": "phugoid.envelope.uncertainty",
+    "UncertaintyResult": "phugoid.envelope.uncertainty_result",
     # flying qualities (phugoid.qualities)
     "evaluate_modes": "phugoid.qualities",
     "QualityReport": "phugoid.qualities",
+    "levels_batch": "phugoid.qualities.batch",
     # other programs' aircraft (phugoid.interop, phugoid.envelope)
     "from_jsbsim": "phugoid.interop.jsbsim",
     "jsbsim_linearization": "phugoid.interop.jsbsim",

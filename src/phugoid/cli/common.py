@@ -243,6 +243,32 @@ def add_dpi_arg(p):
                         "SVG and PDF figures are vector drawings)")
 
 
+def add_figure_format_arg(p):
+    """Add ``--figure-format png|svg`` (default: the file's extension; see :func:`figure_format_for`,
+    which the command must call where it checks its output files) to parser or group ``p``."""
+    p.add_argument("--figure-format", choices=FIGURE_FORMAT_CHOICES, default=None,
+                   help="format of the saved figure: png or svg (default: the file's extension); a file name "
+                        "with another figure extension is refused")
+
+
+#: The formats --figure-format names.
+FIGURE_FORMAT_CHOICES = ("png", "svg")
+
+
+def figure_format_for(args, path, flag: str) -> str:
+    """The format to save the figure file ``path`` (given with ``flag``) in: --figure-format if given, else
+    the file's extension, else png.  A --figure-format the extension contradicts is an error (one line,
+    exit 2), raised before any work when called where the output files are checked."""
+    ext = figure_format(path)
+    chosen = getattr(args, "figure_format", None)
+    if chosen is None:
+        return ext or "png"
+    if ext and ext != chosen:
+        raise PhugoidError(f"{flag} '{path}' is a .{ext} file but --figure-format is {chosen}: give a "
+                           f".{chosen} file name or leave out --figure-format")
+    return chosen
+
+
 def save_figure(fig, path, *, fmt=None, dpi=DEFAULT_DPI):
     """Save a matplotlib figure to ``path`` (a temporary file of :class:`phugoid.io.outputs.OutputFiles`).
 
@@ -263,3 +289,48 @@ def figure_format(path) -> str:
     import os
 
     return os.path.splitext(os.fspath(path))[1].lstrip(".").lower()
+
+
+#: What --units says in every command's help (see :func:`file_units` for the default).
+UNITS_HELP = ("unit system of the numbers shown: SI (m, m/s, N, kg) or imperial (ft, ft/s, lbf, slug); default the "
+              "aircraft file's (its `units`); a JSBSim aircraft counts as imperial (its XML is in ft, lbf, slug), "
+              "an AVL geometry as SI (phugoid reads its lengths in metres)")
+
+
+def add_units_arg(p, what: str = "") -> None:
+    """Add ``--units SI|imperial`` (default None: :func:`file_units`) to parser or group ``p``.
+
+    ``what``: which numbers of the command follow it, appended to :data:`UNITS_HELP`.
+    """
+    from phugoid.units import UNIT_SYSTEMS
+
+    p.add_argument("--units", choices=UNIT_SYSTEMS, default=None,
+                   help=UNITS_HELP + (f"; {what}" if what else ""))
+
+
+def file_units(aircraft, ref=None) -> str:
+    """The unit system of an aircraft's own file: ``"SI"`` or ``"imperial"``.
+
+    A phugoid TOML file: its ``units`` (``Aircraft.units``). A JSBSim aircraft (``ref`` a
+    ``jsbsim:NAME``, folder or XML): imperial, the system of JSBSim's XML and of the
+    --altitude-ft/--speed-kts options that place it. An AVL geometry (``ref`` ending in
+    ``.avl``): SI (phugoid reads AVL lengths in metres and its options are --speed-mps,
+    --altitude-m). Anything else: SI.
+    """
+    from phugoid.units import UNIT_SYSTEMS
+
+    if ref is not None:
+        from phugoid.interop.jsbsim_session import is_jsbsim_ref
+
+        if is_avl_ref(ref):
+            return "SI"
+        if is_jsbsim_ref(ref):
+            return "imperial"
+    units = getattr(aircraft, "units", None)
+    return units if units in UNIT_SYSTEMS else "SI"
+
+
+def output_units(args, aircraft) -> str:
+    """The unit system of a command's output: ``--units`` when given, else :func:`file_units`."""
+    choice = getattr(args, "units", None)
+    return choice if choice is not None else file_units(aircraft, getattr(args, "aircraft", None))

@@ -25,8 +25,8 @@ _LON_CTRL = {s: ((f"CL_{s}", f"CD_{s}", f"Cm_{s}", f"CTx_{s}"), (f"X_{s}", f"Z_{
              for s in LON_CONTROLS}
 _LAT_CTRL = {s: ((f"CY_{s}", f"Cl_{s}", f"Cn_{s}"), (f"Y_{s}", f"L_{s}", f"N_{s}")) for s in LAT_CONTROLS}
 #: the nondimensional keys :func:`longitudinal` and :func:`lateral` read (controls included)
-LON_READS = ("CD_u", "CTx_u", "CD_alpha", "CD_q", "CL_u", "CL_alpha", "CL_q", "CL_alphadot", "Cm_u", "CmT_u",
-             "Cm_alpha", "CmT_alpha", "Cm_q", "Cm_alphadot") + tuple(k for g, _ in _LON_CTRL.values() for k in g)
+LON_READS = ("CD_u", "CTx_u", "CD_alpha", "CD_alphadot", "CD_q", "CL_u", "CL_alpha", "CL_q", "CL_alphadot", "Cm_u",
+             "CmT_u", "Cm_alpha", "CmT_alpha", "Cm_q", "Cm_alphadot") + tuple(k for g, _ in _LON_CTRL.values() for k in g)
 LAT_READS = ("CY_beta", "CY_p", "CY_r", "Cl_beta", "Cl_p", "Cl_r", "Cn_beta", "Cn_p", "Cn_r") + tuple(
     k for g, _ in _LAT_CTRL.values() for k in g)
 
@@ -67,7 +67,7 @@ def _lon(get, qS, c, V, CL1, CD1, CTx1, Cm1, CmT1, zero, controls, out):
         "Xu": (-qS * (get("CD_u") + 2 * CD1) + qS * (get("CTx_u") + 2 * CTx1)) / V,
         "Xw": -qS * (get("CD_alpha") - CL1) / V,
         "Xq": -qSc * get("CD_q") / V2,
-        "Xw_dot": zero,
+        "Xw_dot": -qSc * get("CD_alphadot") / (V2 * V) + zero,
         "Zu": -qS * (get("CL_u") + 2 * CL1) / V,
         "Zw": -qS * (get("CL_alpha") + CD1) / V,
         "Zq": -qSc * get("CL_q") / V2,
@@ -112,7 +112,8 @@ def longitudinal(d, *, qbar, S, c, V, CL1, CD1, CTx1=None, Cm1=0.0, CmT1=0.0):
     -----
     Roskam Part I Table 5.1 (with thrust terms X_Tu, M_Tu, M_Talpha):
     X_u = -qS (C_D_u + 2 C_D1)/U1 + qS (C_Tx_u + 2 C_Tx1)/U1,
-    X_alpha = -qS (C_D_alpha - C_L1),  Z_u = -qS (C_L_u + 2 C_L1)/U1,
+    X_alpha = -qS (C_D_alpha - C_L1),  X_alphadot = -qS c C_D_alphadot/(2 U1),
+    Z_u = -qS (C_L_u + 2 C_L1)/U1,
     Z_alpha = -qS (C_L_alpha + C_D1),  Z_alphadot = -qS c C_L_alphadot/(2 U1),
     Z_q = -qS c C_L_q/(2 U1),  M_u = qSc (C_m_u + 2 C_m1 + C_mT_u + 2 C_mT1)/U1,
     M_alpha = qSc (C_m_alpha + C_mT_alpha),  M_alphadot = qSc^2 C_m_alphadot/(2 U1),

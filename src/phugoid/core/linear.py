@@ -12,9 +12,9 @@ Notes
 Longitudinal, axes with steady velocity (U0, W0) and pitch theta0 (Etkin &
 Reid, *Dynamics of Flight*, 3rd ed., eq. 4.9,18 with X_w_dot kept)::
 
-    m (u_dot + W0 q)        = X_u u + X_w w + X_q q + X_wdot w_dot - m g cos(theta0) theta
-    m (w_dot - U0 q)        = Z_u u + Z_w w + Z_q q + Z_wdot w_dot - m g sin(theta0) theta
-    I_y q_dot               = M_u u + M_w w + M_q q + M_wdot w_dot
+    m (u_dot + W0 q)        = X_u u + X_w w + X_q q + X_udot u_dot + X_wdot w_dot - m g cos(theta0) theta
+    m (w_dot - U0 q)        = Z_u u + Z_w w + Z_q q + Z_udot u_dot + Z_wdot w_dot - m g sin(theta0) theta
+    I_y q_dot               = M_u u + M_w w + M_q q + M_udot u_dot + M_wdot w_dot
     theta_dot               = q
 
 Lateral (Etkin & Reid eq. 4.9,19)::
@@ -35,7 +35,8 @@ import numpy as np
 
 from phugoid.core.derivatives import ZeroDefault
 
-LON_KEYS = ("Xu", "Xw", "Xq", "Xw_dot", "Zu", "Zw", "Zq", "Zw_dot", "Mu", "Mw", "Mq", "Mw_dot")
+LON_KEYS = ("Xu", "Xw", "Xq", "Xw_dot", "Zu", "Zw", "Zq", "Zw_dot", "Mu", "Mw", "Mq", "Mw_dot",
+            "Xu_dot", "Zu_dot", "Mu_dot")
 LAT_KEYS = ("Yv", "Yp", "Yr", "Lv", "Lp", "Lr", "Nv", "Np", "Nr")
 
 
@@ -47,25 +48,51 @@ def _lon_rows(get, m, Iy, U0, W0, cth, sth, g, controls):
 
     Notes
     -----
-    E is block-triangular: (m - Z_wdot) w_dot = (the w row of A0), then
-    u_dot = ((u row) + X_wdot w_dot)/m and q_dot = ((q row) + M_wdot w_dot)/I_y, theta_dot = q
-    (Etkin & Reid eq. 4.9,18 solved exactly for the rates).
+    With the u rows R_X, R_Z, R_M of A0: (m - X_udot) u_dot - X_wdot w_dot = R_X and
+    -Z_udot u_dot + (m - Z_wdot) w_dot = R_Z, so w_dot = (R_Z + Z_udot R_X/(m - X_udot))/den with
+    den = m - Z_wdot - Z_udot X_wdot/(m - X_udot), u_dot = (R_X + X_wdot w_dot)/(m - X_udot) and
+    q_dot = (R_M + M_udot u_dot + M_wdot w_dot)/I_y, theta_dot = q (Etkin & Reid eq. 4.9,18 solved
+    exactly for the rates).  Without u-dot derivatives every operation gives the same float as the
+    block-triangular elimination (adding 0.0).
     """
-    den = m - get("Zw_dot")
+    xud, zud, mud = get("Xu_dot"), get("Zu_dot"), get("Mu_dot")
     xwd, mwd = get("Xw_dot"), get("Mw_dot")
+    if xud.__class__ is float and zud.__class__ is float and mud.__class__ is float and not (xud or zud or mud):
+        # no u-dot derivatives (the usual case, one condition in Python floats): the block-triangular
+        # elimination, (m - Z_wdot) w_dot = R_Z, with the same floats and fewer operations
+        den = m - get("Zw_dot")
+        mg = m * g
+        w0, w1, w2, w3 = get("Zu") / den, get("Zw") / den, (get("Zq") + m * U0) / den, -mg * sth / den
+        A = [(get("Xu") + xwd * w0) / m, (get("Xw") + xwd * w1) / m, (get("Xq") - m * W0 + xwd * w2) / m,
+             (-mg * cth + xwd * w3) / m,
+             w0, w1, w2, w3,
+             (get("Mu") + mwd * w0) / Iy, (get("Mw") + mwd * w1) / Iy, (get("Mq") + mwd * w2) / Iy,
+             (0.0 + mwd * w3) / Iy,
+             0.0, 0.0, 1.0, 0.0]
+        bx, bw, bq = [], [], []
+        for s in controls:
+            x = get("Z_" + s) / den
+            bx.append((get("X_" + s) + xwd * x) / m)
+            bw.append(x)
+            bq.append((get("M_" + s) + mwd * x) / Iy)
+        return A, bx + bw + bq + [0.0] * len(controls)
+    mx = m - xud
+    den = m - get("Zw_dot") - zud * xwd / mx
     mg = m * g
-    w0, w1, w2, w3 = get("Zu") / den, get("Zw") / den, (get("Zq") + m * U0) / den, -mg * sth / den
-    A = [(get("Xu") + xwd * w0) / m, (get("Xw") + xwd * w1) / m, (get("Xq") - m * W0 + xwd * w2) / m,
-         (-mg * cth + xwd * w3) / m,
-         w0, w1, w2, w3,
-         (get("Mu") + mwd * w0) / Iy, (get("Mw") + mwd * w1) / Iy, (get("Mq") + mwd * w2) / Iy, (0.0 + mwd * w3) / Iy,
-         0.0, 0.0, 1.0, 0.0]
+    rx = (get("Xu"), get("Xw"), get("Xq") - m * W0, -mg * cth)
+    rz = (get("Zu"), get("Zw"), get("Zq") + m * U0, -mg * sth)
+    rm = (get("Mu"), get("Mw"), get("Mq"), 0.0)
+    w = [(z + zud * x / mx) / den for x, z in zip(rx, rz)]
+    u = [(x + xwd * wj) / mx for x, wj in zip(rx, w)]
+    A = u + w + [(r + mud * uj + mwd * wj) / Iy for r, uj, wj in zip(rm, u, w)] + [0.0, 0.0, 1.0, 0.0]
     bx, bw, bq = [], [], []
     for s in controls:
-        x = get("Z_" + s) / den
-        bx.append((get("X_" + s) + xwd * x) / m)
+        X = get("X_" + s)
+        x = (get("Z_" + s) + zud * X / mx) / den
+        ux = (X + xwd * x) / mx
+        bx.append(ux)
         bw.append(x)
-        bq.append((get("M_" + s) + mwd * x) / Iy)
+        bq.append((get("M_" + s) + mud * ux + mwd * x) / Iy)
     return A, bx + bw + bq + [0.0] * len(controls)
 
 
@@ -130,7 +157,7 @@ def longitudinal_matrices(d, *, mass, Iy, U0, W0, theta0, g, controls=()):
     get = lambda k: np.asarray(d.get(k, 0.0), dtype=float)  # noqa: E731
     m, Iy, U0, W0, th, g = (np.asarray(x, dtype=float) for x in (mass, Iy, U0, W0, theta0, g))
     controls = tuple(controls)
-    _singular_check(m, Iy, m - get("Zw_dot"))
+    _singular_check(m, Iy, m - get("Xu_dot"), m - get("Zw_dot") - get("Zu_dot") * get("Xw_dot") / (m - get("Xu_dot")))
     keys = LON_KEYS + tuple(f"{f}_{s}" for s in controls for f in ("X", "Z", "M"))
     shape = np.broadcast_shapes(m.shape, Iy.shape, U0.shape, W0.shape, th.shape, g.shape,
                                 *(np.shape(d[k]) for k in keys if k in d))

@@ -19,7 +19,7 @@ from phugoid.core import eigen as E
 from phugoid.core import modal
 from phugoid.envelope.tabulated import TableData
 from phugoid.errors import DataError, ModelError
-from phugoid.io.tables import render
+from phugoid.io.tables import render, roll_slip_ratio
 from phugoid.linear.model import LinearModel
 from phugoid.linear.modes import find_modes
 from phugoid.qualities import MODES, evaluate_modes
@@ -294,8 +294,10 @@ class SweepResult:
         return out
 
     # -- tables -----------------------------------------------------------
-    def table_rows(self, axis: str = "longitudinal", *, weight_index: int = 0, dxcg_index: int = 0):
-        """Rows laid out like GE (1964) Table 3.7 (one row per root or pair).
+    def table_rows(self, axis: str = "longitudinal", *, weight_index: int = 0, dxcg_index: int = 0,
+                   units: str | None = None):
+        """Rows laid out like GE (1964) Table 3.7 (one row per root or pair); altitude and phi/v_e in
+        ``units`` ("SI" or "imperial", default the aircraft file's).
 
         Returns
         -------
@@ -303,22 +305,24 @@ class SweepResult:
         rows : list of list of str
             M, altitude, roots, omega_n [rad/s], zeta, T_1/2 or T_2 [s]
             (T_2 negative, as the report prints it), P [s], 1/C_1/2, then
-            for the lateral axis phi/v_e [deg/(ft/s)], then the mode name;
+            for the lateral axis phi/v_e [deg/(ft/s) or deg/(m/s)], then the mode name;
             M and altitude only on the first row of each point; an
             extrapolated point has ``*`` after its Mach number.
         """
-        alt_unit = "ft" if self.units == "imperial" else "m"
-        header = ["M", f"Altitude [{alt_unit}]", "Roots of characteristic equation [1/s]", "ωn [rad/s]",
-                  "ζ", "T1/2 or T2 [s]", "P [s]", "1/C1/2"]
+        units = units or self.units
+        imperial = units == "imperial"
+        alt_unit = "ft" if imperial else "m"
+        header = ["M", f"Altitude [{alt_unit}]", "Roots of characteristic equation [1/s]", "omega_n [rad/s]",
+                  "zeta", "T1/2 or T2 [s]", "P [s]", "1/C1/2"]
         if axis == "lateral":
-            header.append("φ/v_e [deg/(ft/s)]")
+            header.append(f"φ/v_e [deg/({alt_unit}/s)]")
         header.append("mode")
         rows = []
         for j in range(self.altitude.size):
             for i in range(self.mach.size):
                 idx = (i, j, weight_index, dxcg_index)
                 tab = self.mode_table(axis, *idx)
-                h = self.altitude[j] / FT if self.units == "imperial" else self.altitude[j]
+                h = self.altitude[j] / FT if imperial else self.altitude[j]
                 first = True
                 for m in tab.modes:
                     lam = complex(m.eigenvalues[0])
@@ -330,7 +334,7 @@ class SweepResult:
                            _f(m.wn, "{:.4g}"), _f(m.zeta, "{:.3f}"), _f(th, "{:.4g}"), _f(m.period_s, "{:.4g}"),
                            _f(m.inv_cycles_to_half, "{:.3f}")]
                     if axis == "lateral":
-                        row.append(_f(m.roll_slip_ratio_deg_per_ftps, "{:.3g}") if m.name == "dutch_roll" else "")
+                        row.append(_f(roll_slip_ratio(m, units), "{:.3g}") if m.name == "dutch_roll" else "")
                     row.append(m.name.replace("_", " "))
                     rows.append(row)
                     first = False

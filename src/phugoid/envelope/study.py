@@ -52,7 +52,7 @@ from phugoid.errors import DataError, ModelError, PhugoidError
 from phugoid.linear.conditions import _cond, vary_condition
 from phugoid.linear.forms import lateral_model, longitudinal_model
 from phugoid.linear.modes import ModeTable, find_modes, _r
-from phugoid.io.tables import render
+from phugoid.io.tables import display_unit, render
 
 __all__ = ["PARAMETERS", "MAX_POINTS", "parse_range", "parameter_study", "StudyPoint", "StudyResult"]
 
@@ -321,7 +321,11 @@ class StudyResult:
                 "hold": self.hold, "held_fixed": list(self.held_fixed),
                 "points": [p.to_dict() for p in self.points], "left_out": list(self.left_out)}
 
-    def to_text(self) -> str:
+    def to_text(self, units: str = "SI") -> str:
+        """The tables of every mode against the parameters; V and qbar in ``units`` ("SI" or "imperial"),
+        each varied parameter in its own unit."""
+        vu, fv = display_unit("m/s", units)
+        qu, fq = display_unit("Pa", units)
 
         def f(x, spec="{:.4g}"):
             return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else spec.format(x)
@@ -334,14 +338,14 @@ class StudyResult:
                 m = p.mode(mode)
                 c = p.condition
                 row = [f(p.values[n]) for n in self.parameters]
-                row += [f(c.V), f(c.qbar), f(math.degrees(c.alpha0), "{:.3g}")]
+                row += [f(c.V * fv), f(c.qbar * fq), f(math.degrees(c.alpha0), "{:.3g}")]
                 if m is None:
                     row += ["-", "-", "-", "-"]
                 else:
                     row += [f(m.wn), f(m.period_s), f(m.zeta, "{:.3f}"), f(m.tau_s)]
                 rows.append(row)
             hdr = [f"{n} [{u}]" for n, u in zip(self.parameters, self.units)]
-            hdr += ["V [m/s]", "qbar [Pa]", "alpha [deg]", "wn [rad/s]", "period [s]", "zeta", "tau [s]"]
+            hdr += [f"V [{vu}]", f"qbar [{qu}]", "alpha [deg]", "omega_n [rad/s]", "period [s]", "zeta", "tau [s]"]
             out.append(render(hdr, rows, title=f"\n{mode}"))
         out += [f"left out: {x}" for x in self.left_out]
         return "\n".join(out)

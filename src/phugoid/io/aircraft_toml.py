@@ -16,15 +16,16 @@ from pathlib import Path
 import numpy as np
 
 from phugoid import units as U
-from phugoid.aircraft import Aircraft, FlightCondition, Geometry, MatrixData, rotate_inertia
+from phugoid.aircraft import Aircraft, FlightCondition, Geometry
 from phugoid.core.atmosphere import atmosphere
 from phugoid.errors import DataError, PhugoidError, UnknownAircraftError, one_line as _show
 from phugoid.io import schema as S
-from phugoid.io.schema import INPUT_KIND as _INPUT_KIND, MAX_NONDIM, MAX_PER_MASS, RANGES, STATE_KIND as _STATE_KIND
+from phugoid.io import derivative_tables as DT
+from phugoid.io import schema_forms as F
+from phugoid.io.schema import MAX_NONDIM, RANGES
 from phugoid.io.schema import angle as _angle, check_keys as _check_keys, close_match as _close_match
-from phugoid.io.schema import complete_states as _complete, in_range as _in_range, matrix as _matrix
-from phugoid.io.schema import matrix_to_si as _to_si, number as _number, short as _short
-from phugoid.io.schema import strings as _strings, table as _table, text as _text, unit_factors as _units
+from phugoid.io.schema import in_range as _in_range, number as _number, short as _short
+from phugoid.io.schema import table as _table, text as _text
 from phugoid.io.controls import parse_controls
 from phugoid.io.report_table import parse_report_table
 
@@ -194,7 +195,8 @@ def parse_aircraft(raw: dict, *, source: str = "<data>") -> Aircraft:
 
 def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCondition:
     kw = dict(source=source, condition=_show(cname))
-    needs = (("V", "V_kt", "mach"), ("mass", "weight"), ("alpha", "alpha_deg")) \
+    why_alpha = _why_alpha(craw)
+    needs = (("V", "V_kt", "mach"), ("mass", "weight")) + ((("alpha", "alpha_deg"),) if why_alpha else ()) \
         if "nondimensional" in craw or "dimensional" in craw else ()
     _check_keys(craw, S.CONDITION, needs=needs, **kw)
     for key in ("title", "source", "notes"):
@@ -302,7 +304,8 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
     if form == "matrix":
         if alpha0 is not None:
             base["alpha0"] = alpha0
-        mats = _parse_matrices(_table(craw["matrix"], key="matrix", **kw), kw)
+        mats = DT.parse_matrices(_table(craw["matrix"], key="matrix", **kw), kw, system=system, alpha0=alpha0,
+                                 gamma0=gamma0 or 0.0)
         if not mats:
             raise DataError("no matrices: expected [matrix.longitudinal] or [matrix.lateral]", key="matrix", **kw)
         return FlightCondition(**base, matrices=mats, axes_available=tuple(mats))
@@ -313,15 +316,23 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
             raise DataError("missing required key", key=key, **kw)
     if qbar is None:
         raise DataError("cannot derive dynamic pressure: give 'altitude' or 'qbar'", key="qbar", **kw)
-    if alpha0 is None:
-        raise DataError("missing required key (trim angle of attack)", key="alpha_deg", **kw)
-    base["alpha0"] = alpha0
+    if alpha0 is None and why_alpha:
+        raise DataError(f"missing required key: the trim angle of attack is needed {why_alpha}; give 'alpha_deg' "
+                        "(or 'alpha')", key="alpha_deg", **kw)
+    base["alpha0"] = 0.0 if alpha0 is None else alpha0   # without it, body axes = stability axes
 
-    if form == "nondimensional":
-        derivs, axes = _parse_nondim(_table(craw["nondimensional"], key="nondimensional", **kw), kw, mach)
+    t = _table(craw[form], key=form, **kw)
+    if form == "nondimensional" and DT.is_cook(t):
+        _check_keys(t, {**S.NONDIM_OPTIONS, **S.NONDIM_LON, **S.NONDIM_LAT, **F.NONDIM_AXES, **DT.COOK_KEYS},
+                    where="nondimensional", groups=(F.COOK_LON, F.COOK_LAT), **kw)
+        derivs, axes, daxes = DT.parse_cook(t, kw, rho=rho, V=V, S_ref=geometry.S, c=geometry.c, b=geometry.b)
+        form = base["form"] = "dimensional"     # Cook's derivatives are loaded as dimensional ones
+    elif form == "nondimensional":
+        derivs, axes = _parse_nondim(t, kw, mach)
+        daxes = derivs.pop("_axes")
     else:
-        derivs, axes = _parse_dim(_table(craw["dimensional"], key="dimensional", **kw), kw, system,
-                                  mass, inert, inertia_axes=inertia_axes, alpha0=alpha0)
+        derivs, axes, daxes = DT.parse_dim(t, kw, system, mass, inert, V=V, inertia_axes=inertia_axes,
+                                           alpha0=base["alpha0"])
     if not axes:
         raise DataError(f"no derivatives in [{form}]: expected the longitudinal or the lateral ones "
                         "(see docs/aircraft-format.md)", key=form, **kw)
@@ -337,9 +348,19 @@ def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCond
 
     coeffs = _parse_coefficients(craw.get("coefficients", {}), kw, form, axes, mass * g, qbar,
                                  geometry.S, gamma0 or 0.0)
-    daxes = derivs.pop("_axes")
     return FlightCondition(**base, coefficients=coeffs, derivatives=derivs, derivative_axes=daxes,
                            axes_available=tuple(a for a in ("longitudinal", "lateral") if a in axes))
+
+
+def _why_alpha(craw) -> str:
+    """Why a condition of form a or b needs its trim angle of attack ("" when it does not)."""
+    if craw.get("inertia_axes", "body") != "stability":
+        return ("to turn the body-axis inertias (inertia_axes = 'body', the default) into stability axes "
+                "(or say inertia_axes = 'stability')")
+    tables = [craw.get(f) for f in ("nondimensional", "dimensional")]
+    if any(isinstance(t, dict) and t.get("axes") == "body" for t in tables):
+        return "to turn the body-axis derivatives (axes = 'body') into stability axes"
+    return ""
 
 
 def _parse_coefficients(craw, kw, form, axes, W, qbar, S_ref, gamma0):
@@ -368,6 +389,10 @@ def _parse_coefficients(craw, kw, form, axes, W, qbar, S_ref, gamma0):
 
 def _parse_nondim(t, kw, mach):
     allowed = {**S.NONDIM_OPTIONS, **S.NONDIM_LON, **S.NONDIM_LAT}
+    if "axes" in t:
+        raise DataError("unknown key in [nondimensional] with Roskam's C-derivatives, which are stability-axis: "
+                        "'axes' goes with Cook's nondimensional derivatives (Xu, Zw, Mq ...; see "
+                        "docs/aircraft-format.md)", key="axes", **kw)
     _check_keys(t, allowed, where="nondimensional", per_deg=S.per_deg_allowed, groups=(S.NONDIM_LON, S.NONDIM_LAT),
                 **kw)
     udef = _text(t.get("u_derivative", "roskam"), key="u_derivative", choices=("roskam", "half", "mach"), **kw)
@@ -403,113 +428,3 @@ def _parse_nondim(t, kw, mach):
             d[k] *= 2.0
     d["_axes"] = "stability"
     return d, axes
-
-
-def _inertias_in(axes, inert, inertia_axes, alpha0):
-    """The inertias ``inert`` (given in ``inertia_axes``) in the axes ``axes`` of the derivatives [kg m^2]."""
-    if axes == inertia_axes or None in (inert["Ix"], inert["Iz"], inert["Ixz"]):
-        return inert
-    eps = alpha0 if inertia_axes == "body" else -alpha0     # body -> stability: turn by alpha0
-    ix, iz, ixz = rotate_inertia(inert["Ix"], inert["Iz"], inert["Ixz"], eps)
-    return {**inert, "Ix": ix, "Iz": iz, "Ixz": ixz}
-
-
-def _parse_dim(t, kw, system, mass, inert, *, inertia_axes="body", alpha0=0.0):
-    allowed = {**S.DIM_OPTIONS, **S.DIM_LON, **S.DIM_LAT}
-    _check_keys(t, allowed, where="dimensional", groups=(S.DIM_LON, S.DIM_LAT), **kw)
-    daxes = _text(t.get("axes", "stability"), key="axes", choices=("stability", "body"), **kw)
-    per = _text(t.get("per_unit", "absolute"), key="per_unit", choices=("absolute", "mass"), **kw)
-    # per-unit-inertia moments (L/I_x, N/I_z) are per the inertias of the derivatives' own axes
-    inert = _inertias_in(daxes, inert, inertia_axes, alpha0)
-    L, F = U.factor("length", system), U.factor("force", system)
-    d = {}
-    for key, val in t.items():
-        if key in S.DIM_OPTIONS:
-            continue
-        (kind, per_what), _, _ = allowed[key]
-        v = _number(val, key=key, **kw)
-        if per == "absolute":
-            f = F if kind == "force" else F * L
-        else:
-            f = L if kind == "force" else 1.0
-        f /= {"velocity": L, "rate": 1.0, "accel": L, "control": 1.0}[per_what]
-        v *= f
-        if per == "mass":  # back to absolute, SI
-            if kind == "force":
-                v *= mass
-            else:
-                axis_I = {"L": "Ix", "M": "Iy", "N": "Iz"}[key[0]]
-                if inert[axis_I] is None:
-                    raise DataError(f"per_unit = 'mass' needs '{axis_I}' to scale {key}", key=axis_I, **kw)
-                v *= inert[axis_I]
-        who = "m" if kind == "force" else {"L": "Ix", "M": "Iy", "N": "Iz"}[key[0]]
-        scale = mass if kind == "force" else inert[who]
-        if scale is not None and not abs(v) / scale <= MAX_PER_MASS:
-            by = "'mass' (or 'weight')" if kind == "force" else f"'{who}'"
-            raise DataError(f"expected {key}/{who} between -{MAX_PER_MASS:g} and {MAX_PER_MASS:g} (SI units), "
-                            f"got {v / scale:.4g}: check '{key}' and {by}", key=key, **kw)
-        d[key] = v
-    axes = {}
-    for ax, table in (("longitudinal", S.DIM_LON), ("lateral", S.DIM_LAT)):
-        if any(k in d for k in table):
-            axes[ax] = True
-            for k, (_, req, _) in table.items():
-                if req and k not in d:
-                    raise DataError(f"missing required {ax} derivative in [dimensional]", key=k, **kw)
-    d["_axes"] = daxes
-    return d, axes
-
-
-def _parse_matrices(t, kw):
-    out = {}
-    for ax, m in t.items():
-        if ax not in ("longitudinal", "lateral"):
-            raise DataError("expected [matrix.longitudinal] or [matrix.lateral]", key=f"matrix.{_show(ax)}", **kw)
-        m = _table(m, key=f"matrix.{ax}", **kw)
-        _check_keys(m, S.MATRIX, where=f"matrix.{ax}", **kw)
-        for k in ("A", "states", "state_units"):
-            if k not in m:
-                raise DataError(f"missing required key in [matrix.{ax}]", key=k, **kw)
-        allowed_states = S.LON_STATES if ax == "longitudinal" else S.LAT_STATES
-        states = _strings(m, "states", f"{ax} state names", kw)
-        for s in states:
-            if s not in allowed_states:
-                raise DataError(f"unknown {ax} state {_short(s)}; expected one of {', '.join(allowed_states)}",
-                                key="states", **kw)
-        twice = sorted({s for s in states if states.count(s) > 1})
-        if twice:
-            raise DataError(f"state {', '.join(twice)} listed more than once", key="states", **kw)
-        _complete(ax, states, kw)
-        n = len(states)
-        su = _strings(m, "state_units", "units, one per state", kw)
-        if len(su) != n:
-            raise DataError(f"expected {n} units, one per state, got {len(su)}", key="state_units", **kw)
-        D = _units(states, su, _STATE_KIND, "state_units", kw)
-        inputs = _strings(m, "inputs", "input names", kw) if "inputs" in m else []
-        known_inputs = [n_ for n_, ax_ in S.CONTROLS.values() if ax_ == ax]
-        for i in inputs:
-            if i not in known_inputs:
-                raise DataError(f"unknown {ax} input {_short(i)}; expected one of {', '.join(known_inputs)}",
-                                key="inputs", **kw)
-        twice = sorted({i for i in inputs if inputs.count(i) > 1})
-        if twice:
-            raise DataError(f"input {', '.join(twice)} listed more than once", key="inputs", **kw)
-        if "input_units" in m:
-            iu = _strings(m, "input_units", "units, one per input", kw)
-        else:
-            iu = ["-" if _INPUT_KIND[i] == "dimensionless" else "rad" for i in inputs]
-        if len(iu) != len(inputs):
-            raise DataError(f"expected {len(inputs)} input units, one per input, got {len(iu)}",
-                            key="input_units", **kw)
-        E = _units(inputs, iu, _INPUT_KIND, "input_units", kw)
-        A = _matrix(m["A"], n, n, "A", kw, what="one row and one column per state")
-        if "B" in m:
-            B = _matrix(m["B"], n, len(inputs), "B", kw, what="one row per state, one column per input")
-        elif inputs:
-            raise DataError("'inputs' given without 'B'", key="B", **kw)
-        else:
-            B = np.zeros((n, 0))
-        out[ax] = MatrixData(A=_to_si(A, D, D, "A", kw), B=_to_si(B, D, E, "B", kw), states=tuple(states),
-                             state_units=tuple(U.STATE_UNITS[u][1] for u in su), inputs=tuple(inputs),
-                             input_units=tuple(U.STATE_UNITS[u][1] for u in iu))
-    return out

@@ -37,6 +37,7 @@ TOP = {
     "controls": ("table", False, "control-surface data (hinge moments, aeroelastic ratios)"),
     "report": ("table", False, "what `phugoid report` flies in its time responses: `maneuvers` or `input` (see [report]); default: inputs sized to the aircraft (the built-in 747: its study's manoeuvres)"),
     "assumed": ("table", False, "modes whose numbers rest on data the source does not give, in every condition: `MODE = \"what is assumed\"`, MODE one of short_period, phugoid, dutch_roll, roll_mode, spiral; their flying-qualities verdicts are marked as estimates"),
+    "uncertainty": ("table", False, "distributions of the derivatives, mass, inertias and c.g. for `phugoid uncertainty` (Monte Carlo; see docs/uncertainty.md); read by phugoid.io.uncertainty_toml, ignored by the rest of the loader"),
 }
 
 #: The ``[report]`` table: the elevator inputs of the report's time responses.
@@ -123,6 +124,7 @@ NONDIM_LON = {
     "CL_q": (_N, True, "lift due to pitch rate q c/2V"),
     "Cm_q": (_N, True, "pitch damping, per q c/2V"),
     "CD_q": (_N, False, "drag due to pitch rate (usually 0)"),
+    "CD_alphadot": (_N, False, "drag due to alpha_dot c/2V (usually 0; gives X_wdot)"),
 }
 NONDIM_LAT = {
     "CY_beta": (_N, True, "side force due to sideslip [1/rad]"),

@@ -1,4 +1,4 @@
-"""Figures: time histories, pole maps, mode shapes, overlays.
+"""Figures: time histories, manoeuvre grids, pole maps, mode shapes, overlays.
 
 matplotlib is imported only when a function here is called (``pip install
 'phugoid[plot]'``).  Every function returns a :class:`matplotlib.figure.Figure`
@@ -15,12 +15,12 @@ report's figures).
 """
 from __future__ import annotations
 
-__all__ = ["time_history_plot", "overlay_plot", "pole_map_plot", "mode_shape_plot",
+__all__ = ["time_history_plot", "overlay_plot", "maneuver_grid_plot", "pole_map_plot", "mode_shape_plot",
            "variable_label", "display_units"]
 
 
 def time_history_plot(history, variables=None, **kwargs):
-    """Grid of time histories; see :func:`phugoid.plotting.time_history.time_history_plot`."""
+    """A history stacked on one time axis; see :func:`phugoid.plotting.time_history.time_history_plot`."""
     from phugoid.plotting.time_history import time_history_plot as f
 
     return f(history, variables, **kwargs)
@@ -29,6 +29,13 @@ def time_history_plot(history, variables=None, **kwargs):
 def overlay_plot(histories, variables=None, **kwargs):
     """Several histories on the same axes; see :func:`phugoid.plotting.time_history.overlay_plot`."""
     from phugoid.plotting.time_history import overlay_plot as f
+
+    return f(histories, variables, **kwargs)
+
+
+def maneuver_grid_plot(histories, variables=None, **kwargs):
+    """One panel per manoeuvre and variable; see :func:`phugoid.plotting.maneuvers.maneuver_grid_plot`."""
+    from phugoid.plotting.maneuvers import maneuver_grid_plot as f
 
     return f(histories, variables, **kwargs)
 

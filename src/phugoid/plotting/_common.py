@@ -80,7 +80,7 @@ def new_figure(*, figsize, layout=None, **kw):
 _TEMPLATES: dict = {}
 
 
-def template_figure(key, *, figsize, nrows: int = 1, ncols: int = 1):
+def template_figure(key, *, figsize, nrows: int = 1, ncols: int = 1, sharex=False, sharey=False):
     """``(figure, 2-D array of axes)`` of a plotting function: reused if one of this layout was released.
 
     Parameters
@@ -93,6 +93,8 @@ def template_figure(key, *, figsize, nrows: int = 1, ncols: int = 1):
         Figure size [in].
     nrows, ncols : int
         Grid of axes.
+    sharex, sharey : bool or {"row", "col", "all"}
+        Axes sharing their x or y limits (``Figure.subplots``).
 
     Notes
     -----
@@ -103,12 +105,12 @@ def template_figure(key, *, figsize, nrows: int = 1, ncols: int = 1):
     reused figure is drawn exactly as a new one would be
     (tests/test_speed_report.py compares the bytes).
     """
-    full = (key, tuple(figsize), nrows, ncols)
+    full = (key, tuple(figsize), nrows, ncols, sharex, sharey)
     fig = _TEMPLATES.pop(full, None)
     if fig is not None:
         return fig, fig._phugoid_template[1]
     fig = new_figure(figsize=figsize)
-    axes = fig.subplots(nrows, ncols, squeeze=False)
+    axes = fig.subplots(nrows, ncols, squeeze=False, sharex=sharex, sharey=sharey)
     fig._phugoid_template = (full, axes)
     return fig, axes
 

@@ -23,7 +23,7 @@ import functools
 
 import numpy as np
 
-__all__ = ["fit_grid", "text_size", "clip_ticks", "wrap_text"]
+__all__ = ["fit_grid", "text_size", "clip_ticks", "wrap_text", "legend_size"]
 
 #: Space at the figure's edges and between neighbouring decorations [pt] (those of
 #: matplotlib's constrained layout: 3 pt around each axes).
@@ -58,6 +58,25 @@ def _line_height(s: str, prop) -> float:
     ismath = bool(cbook.is_math_text(s))
     _, h, _ = _renderer().get_text_width_height_descent(s or "lp", prop, ismath=ismath)
     return float(h)
+
+
+@functools.lru_cache(maxsize=4)
+def _renderer_at(dpi: float):
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    return RendererAgg(1, 1, dpi)
+
+
+def legend_size(legend) -> tuple[float, float]:
+    """(width, height) [pt] of a legend as it will be drawn (its own layout, no figure draw).
+
+    Measured at the figure's resolution (the legend's spacings are in font
+    sizes, its text in the font's metrics at that resolution) and given in
+    points, so it holds at any resolution the figure is saved at.
+    """
+    dpi = float(legend.get_figure(root=True).dpi)
+    bb = legend.get_window_extent(_renderer_at(dpi))
+    return bb.width * 72 / dpi, bb.height * 72 / dpi
 
 
 def text_size(s: str, prop) -> tuple[float, float]:
@@ -142,18 +161,27 @@ def clip_ticks(ax) -> None:
             setattr(axis, f"isDefault_{which[:3]}loc", default)
 
 
+@functools.lru_cache(maxsize=1024)
 def wrap_text(s: str, prop, width: float) -> str:
-    """``s`` with line breaks between words so that no line is wider than ``width`` [pt]."""
+    """``s`` with line breaks between words so that no line is wider than ``width`` [pt].
+
+    A line's width is the sum of its words' and spaces' advances (each word
+    measured once, whatever line it is tried on; kerning across a space is
+    left out, a fraction of a point); the same text, font and width give the
+    same lines from a cache (a report wraps the same axis labels in every
+    figure).
+    """
+    space = _line_width("a a", prop) - _line_width("aa", prop)
     lines = []
     for para in str(s).split("\n"):
-        line = ""
+        line, used = "", 0.0
         for word in para.split(" "):
-            trial = f"{line} {word}" if line else word
-            if line and text_size(trial, prop)[0] > width:
+            w = _line_width(word, prop)
+            if line and used + space + w > width:
                 lines.append(line)
-                line = word
+                line, used = word, w
             else:
-                line = trial
+                line, used = (f"{line} {word}", used + space + w) if line else (word, w)
         lines.append(line)
     return "\n".join(lines)
 
@@ -219,7 +247,8 @@ def _room(ax):
     return max(y_depth, x_over), x_over, max(x_depth, y_over) + x_off, top
 
 
-def fit_grid(fig, axes, *, bottom_note=None, passes: int = 2) -> None:
+def fit_grid(fig, axes, *, bottom_note=None, passes: int = 2, top_legend=None, right_legend=None,
+             extra_top: float = 0.0) -> None:
     """Set ``fig``'s subplot parameters so that the decorations of a grid of axes fit.
 
     Parameters
@@ -235,6 +264,14 @@ def fit_grid(fig, axes, *, bottom_note=None, passes: int = 2) -> None:
     passes : int
         Layout passes: the second one re-formats the tick labels for the axes
         size the first one gave (the number of ticks depends on it).
+    top_legend : matplotlib.legend.Legend, optional
+        A figure legend (``fig.legend``) to sit centred under the suptitle,
+        outside the axes (measured by :func:`legend_size`).
+    right_legend : matplotlib.legend.Legend, optional
+        A figure legend to sit right of the axes, centred on them.
+    extra_top : float
+        Room [pt] kept above the first row for texts placed there (column
+        titles of :mod:`phugoid.plotting.maneuvers`).
 
     Notes
     -----
@@ -251,10 +288,13 @@ def fit_grid(fig, axes, *, bottom_note=None, passes: int = 2) -> None:
     nrows, ncols = grid.shape
     W, H = (float(v) * 72 for v in fig.get_size_inches())
     sup_h = _text_of(getattr(fig, "_suptitle", None))[1]
+    leg_h = legend_size(top_legend)[1] if top_legend is not None else 0.0
+    leg_w = legend_size(right_legend)[0] if right_legend is not None else 0.0
     note_h = 0.0
     if bottom_note is not None and bottom_note.get_text():
+        # a little narrower than the figure: hinting and pixel snapping make drawn lines up to ~2 % wider
         bottom_note.set_text(wrap_text(bottom_note.get_text(), bottom_note.get_fontproperties(),
-                                       W - 2 * EDGE_PAD))
+                                       0.96 * (W - 2 * EDGE_PAD)))
         bottom_note.set_wrap(False)          # wrapped here, once (matplotlib re-wraps at every draw)
         note_h = _text_of(bottom_note)[1]
     for ax in grid.flat:
@@ -266,9 +306,10 @@ def fit_grid(fig, axes, *, bottom_note=None, passes: int = 2) -> None:
             if ax is not None and ax.get_visible():
                 rooms[i, j] = _room(ax)
         left = EDGE_PAD + rooms[:, 0, 0].max()
-        right = EDGE_PAD + rooms[:, -1, 1].max()
+        right = EDGE_PAD + rooms[:, -1, 1].max() + (leg_w + GAP_PAD if leg_w else 0.0)
         bottom = EDGE_PAD + rooms[-1, :, 2].max() + (note_h + EDGE_PAD if note_h else 0.0)
-        top = EDGE_PAD + rooms[0, :, 3].max() + (sup_h + EDGE_PAD if sup_h else 0.0)
+        top = (EDGE_PAD + rooms[0, :, 3].max() + (sup_h + EDGE_PAD if sup_h else 0.0)
+               + (leg_h + EDGE_PAD if leg_h else 0.0) + extra_top)
         gap_w = max((rooms[:, j - 1, 1].max() + rooms[:, j, 0].max() for j in range(1, ncols)), default=0.0)
         gap_h = max((rooms[i - 1, :, 2].max() + rooms[i, :, 3].max() for i in range(1, nrows)), default=0.0)
         gap_w += GAP_PAD if ncols > 1 else 0.0
@@ -280,6 +321,13 @@ def fit_grid(fig, axes, *, bottom_note=None, passes: int = 2) -> None:
     if sup_h:
         fig._suptitle.set_y(1 - EDGE_PAD / H)
         fig._suptitle.set_va("top")
+    if leg_w:
+        right_legend.set_loc("center right")
+        right_legend.set_bbox_to_anchor((1 - EDGE_PAD / W, (bottom + (H - top)) / 2 / H), transform=fig.transFigure)
+    if leg_h:
+        top_legend.set_loc("upper center")
+        top_legend.set_bbox_to_anchor((0.5, 1 - (EDGE_PAD + (sup_h + EDGE_PAD if sup_h else 0.0)) / H),
+                                      transform=fig.transFigure)
     if note_h:
         bottom_note.set_y(EDGE_PAD / H)
         bottom_note.set_va("bottom")

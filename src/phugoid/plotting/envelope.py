@@ -14,6 +14,7 @@ from phugoid.errors import PhugoidError
 from phugoid.units import FT
 from phugoid.plotting._common import template_figure
 from phugoid.plotting._layout import fit_grid
+from phugoid.plotting._levels import LEVEL_FILL, label_strips, level_handles, shade_bands
 from phugoid.qualities import limits
 
 __all__ = ["envelope_plot", "cap_chart", "dutch_roll_chart", "ENVELOPE_MODES"]
@@ -42,8 +43,9 @@ def _finite_band(lo, hi, data_lo, data_hi):
     return max(lo, data_lo - span), min(hi, data_hi + span)
 
 
-def _draw_levels(ax, bands, *, xlim, label_prefix=""):
-    """Horizontal Level boundaries of a criterion (finite edges only)."""
+def _draw_levels(ax, bands):
+    """Horizontal Level boundaries of a criterion (finite edges only; the strips between them are
+    labelled by :func:`phugoid.plotting._levels.label_strips`)."""
     drawn = set()
     for level, lo, hi in bands:
         for edge in (lo, hi):
@@ -54,9 +56,10 @@ def _draw_levels(ax, bands, *, xlim, label_prefix=""):
                 continue
             drawn.add(key)
             ax.axhline(edge, **_LEVEL_STYLE.get(level, _LEVEL_STYLE[3]), zorder=1)
-            ax.annotate(f"{label_prefix}Level {level}: {edge:g}", (xlim[1], edge), xytext=(-3, 2),
-                        textcoords="offset points", ha="right", va="bottom", fontsize=7,
-                        color=_LEVEL_STYLE.get(level, _LEVEL_STYLE[3])["color"])
+
+
+#: The criterion of :func:`phugoid.qualities.limits` each panel's metric is judged by.
+_CRITERION = {"wn": "omega_n", "zeta": "zeta", "zw": "zeta_omega_n", "tau": "tau", "t2": "t_double"}
 
 
 def _metric(mg, name):
@@ -106,7 +109,9 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
     the tabulated conditions (interpolated sweeps) or the condition whose
     derivatives are held.  Points where the mode does not exist (a phugoid
     split into real roots) are left as gaps and marked ``x`` on the Mach axis.
-    One legend, in the first panel (the colours are the same in every panel).
+    The Level regions are shaded (Level 1 green, 2 amber, 3 red) and each strip
+    is labelled inside itself with its range.  One legend, under the title
+    (the colours are the same in every panel).
     """
 
     if mode not in _PRETTY:
@@ -189,26 +194,29 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
         ys = np.concatenate([_metric(r.mode(mode), key)[..., weight_index, dxcg_index].ravel()
                              for r in res_list])
         ys = ys[np.isfinite(ys)]
-        if key == "wn" and mode == "short_period":
-            crit = "omega_n"
-        else:
-            crit = {"wn": "omega_n", "zeta": "zeta", "zw": "zeta_omega_n", "tau": "tau", "t2": "t_double"}[key]
+        crit = _CRITERION[key]
         if ys.size:
             lo, hi = float(np.min(ys)), float(np.max(ys))
             pad = 0.15 * max(hi - lo, abs(hi) * 0.1, 1e-3)
             ymin, ymax = lo - pad, hi + pad
             if crit in bands:
+                # every Level-1 line, and the other Levels' lines near the data
                 for level, blo, bhi in bands[crit]:
                     for edge in (blo, bhi):
-                        if math.isfinite(edge) and (ymin - 3 * pad) <= edge <= (ymax + 3 * pad):
+                        if math.isfinite(edge) and (level == 1 or (ymin - 3 * pad) <= edge <= (ymax + 3 * pad)):
                             ymin, ymax = min(ymin, edge - pad), max(ymax, edge + pad)
             if key in ("wn", "tau", "t2") or (key == "zeta" and lo >= 0):
                 ymin = max(ymin, 0.0) if lo >= 0 else ymin
             ax.set_ylim(ymin, ymax)
         if crit in bands:
-            _draw_levels(ax, bands[crit], xlim=ax.get_xlim())
-    # one legend (the colours are the same in every panel)
-    axes[0].legend(fontsize=7, loc="best", title="altitude" if len(res_list) == 1 else None, title_fontsize=7)
+            _draw_levels(ax, bands[crit])
+            ylim = ax.get_ylim()          # with the lines (a panel without data is scaled by them)
+            shade_bands(ax, bands[crit], ylim)
+            ax.set_ylim(*ylim)
+    # one legend, under the title (the colours are the same in every panel)
+    handles, labs = axes[0].get_legend_handles_labels()
+    legend = fig.legend(handles, labs, fontsize=7, ncols=min(len(labs), 6) or 1, frameon=False, borderaxespad=0.0,
+                        title="altitude" if len(res_list) == 1 else None, title_fontsize=7)
     notes = []
     if cls and cat:
         notes.append(f"MIL-F-8785C class {cls}, category {cat}")
@@ -225,8 +233,13 @@ def envelope_plot(results, mode: str = "short_period", *, aircraft_class: str | 
         notes.append("x: mode absent (split into real roots)")
     fig.suptitle(title if title is not None else
                  f"{first.aircraft}: {_PRETTY[mode].lower()} over the envelope", fontsize=11)
+    if cls and cat:
+        notes.append("shaded: Level 1 green, 2 amber, 3 red")
     note = fig.text(0.5, 0.01, "; ".join(notes), ha="center", va="bottom", fontsize=7, color="0.3", wrap=True)
-    fit_grid(fig, axes, bottom_note=note)
+    fit_grid(fig, axes, bottom_note=note, top_legend=legend)
+    for ax, (key, _) in zip(axes, panels):
+        if _CRITERION[key] in bands:
+            label_strips(ax, bands[_CRITERION[key]])
     return fig
 
 
@@ -263,38 +276,52 @@ def cap_chart(points, *, aircraft_class: str, category: str, cap_form: str = "87
     if not pts:
         raise PhugoidError("no short-period point with n/alpha to draw")
     bands = limits("short_period", aircraft_class=aircraft_class, category=category, cap_form=cap_form)
-    fig, ((ax,),) = template_figure("cap_chart", figsize=figsize or (6.0, 4.6))
+    fig, ((ax,),) = template_figure("cap_chart", figsize=figsize or (7.6, 4.6))
     na = np.array([p[1] for p in pts])
     lo_x, hi_x = min(1.0, na.min() / 2), max(100.0, na.max() * 2)
-    x = np.geomspace(lo_x, hi_x, 200)
+    x = np.geomspace(lo_x, hi_x, 64)      # the CAP lines are straight on log-log axes
+    ws = np.array([p[2] for p in pts])
+    ylim = (min(0.1, ws.min() / 2), max(10.0 * math.sqrt(max(1.0, na.max() / 10)), ws.max() * 2))
+    floors = {level: lo for level, lo, _ in bands.get("omega_n", ()) if math.isfinite(lo) and lo > 0}
+    texts = {}
+    for level, lo, hi in sorted(bands["cap"], reverse=True):      # Level 3 first: Level 1 drawn over it
+        lower = np.sqrt(max(lo, 0.0) * x) if math.isfinite(lo) else np.zeros_like(x)
+        lower = np.maximum(lower, floors.get(level, 0.0))
+        upper = np.sqrt(hi * x) if math.isfinite(hi) else np.full_like(x, ylim[1])
+        ax.fill_between(x, np.clip(lower, ylim[0], ylim[1]), np.clip(upper, ylim[0], ylim[1]),
+                        where=upper > lower, fc=LEVEL_FILL[level], ec="none", lw=0, zorder=0.2)
+        cap = (f"CAP {lo:g}–{hi:g}" if math.isfinite(hi) else f"CAP ≥ {lo:g}") + " 1/(g\u00a0s²)"
+        texts[level] = f"Level {level}: {cap}" + (f", ωn ≥ {floors[level]:g}\u00a0rad/s" if level in floors else "")
     for level, lo, hi in bands["cap"]:
         for edge in (lo, hi):
             if math.isfinite(edge) and edge > 0:
                 ax.plot(x, np.sqrt(edge * x), **_LEVEL_STYLE[level], label=None)
-                ax.annotate(f"CAP {edge:g} (L{level})", (x[-1], math.sqrt(edge * x[-1])), xytext=(-2, 2),
-                            textcoords="offset points", ha="right", va="bottom", fontsize=7,
-                            color=_LEVEL_STYLE[level]["color"])
-    for level, lo, hi in bands.get("omega_n", ()):
-        if math.isfinite(lo) and lo > 0:
-            ax.axhline(lo, **_LEVEL_STYLE[level])
-            ax.annotate(f"ωn floor {lo:g} (L{level})", (x[0], lo), xytext=(2, 2), textcoords="offset points",
-                        fontsize=7, color=_LEVEL_STYLE[level]["color"])
+    for level, lo in floors.items():
+        ax.axhline(lo, **_LEVEL_STYLE[level])
     for k, (lab, n, w) in enumerate(pts):
         ax.plot([n], [w], _MARKERS[k % len(_MARKERS)], color=f"C{k % 10}", ms=8, mfc="none", mew=1.8, label=lab,
                 zorder=4)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlim(lo_x, hi_x)
-    ws = np.array([p[2] for p in pts])
-    ax.set_ylim(min(0.1, ws.min() / 2), max(10.0 * math.sqrt(max(1.0, na.max() / 10)), ws.max() * 2))
+    ax.set_ylim(*ylim)
     ax.set_xlabel("n/α [g/rad]")
     ax.set_ylabel("Short-period natural frequency ωn,sp [rad/s]")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left")
     fig.suptitle(title or f"Short-period frequency, MIL-F-8785C 3.2.2.1.1 (class {aircraft_class}, "
                           f"category {category})", fontsize=10)
-    fit_grid(fig, [[ax]])
+    fit_grid(fig, [[ax]], right_legend=_chart_legend(fig, ax, texts))
     return fig
+
+
+def _chart_legend(fig, ax, texts):
+    """The figure legend right of a criterion chart: the conditions' markers, then the Level regions."""
+    import textwrap
+
+    handles, labels = ax.get_legend_handles_labels()
+    patches = level_handles({k: textwrap.fill(t, 34) for k, t in texts.items()})
+    return fig.legend(handles + patches, labels + [p.get_label() for p in patches], fontsize=7, frameon=False,
+                      borderaxespad=0.0, title="condition", title_fontsize=7)
 
 
 def dutch_roll_chart(points, *, aircraft_class: str, category: str, title: str | None = None, figsize=None):
@@ -326,33 +353,38 @@ def dutch_roll_chart(points, *, aircraft_class: str, category: str, title: str |
     if not pts:
         raise PhugoidError("no dutch-roll point to draw")
     bands = limits("dutch_roll", aircraft_class=aircraft_class, category=category)
-    fig, ((ax,),) = template_figure("dutch_roll_chart", figsize=figsize or (6.0, 4.6))
+    fig, ((ax,),) = template_figure("dutch_roll_chart", figsize=figsize or (7.6, 4.6))
     ws = np.array([p[1] for p in pts])
     zs = np.array([p[2] for p in pts])
-    x = np.linspace(0.05, max(6.0, ws.max() * 1.3), 300)
-    for level, lo, _ in bands["zeta"]:
-        if math.isfinite(lo) and lo > 0:
-            ax.axhline(lo, **_LEVEL_STYLE[level])
-            ax.annotate(f"ζ min {lo:g} (L{level})", (x[-1], lo), xytext=(-2, 2), textcoords="offset points",
-                        ha="right", fontsize=7, color=_LEVEL_STYLE[level]["color"])
-    for level, lo, _ in bands["zeta_omega_n"]:
-        if math.isfinite(lo) and lo > 0:
-            ax.plot(x, lo / x, **_LEVEL_STYLE[level])
-            ax.annotate(f"ζωn min {lo:g} (L{level})", (lo / 0.6, 0.6), fontsize=7,
-                        color=_LEVEL_STYLE[level]["color"])
-    for level, lo, _ in bands["omega_n"]:
-        if math.isfinite(lo) and lo > 0:
-            ax.axvline(lo, **_LEVEL_STYLE[level])
+    x = np.linspace(0.05, max(6.0, ws.max() * 1.3), 160)
+    top = max(0.5, zs.max() * 1.3)
+    mins = {c: {level: lo for level, lo, _ in bands[c] if math.isfinite(lo) and lo > 0}
+            for c in ("zeta", "zeta_omega_n", "omega_n")}
+    texts = {}
+    for level in sorted({lv for lv, _, _ in bands["zeta"]}, reverse=True):    # Level 3 first
+        z, zw, w = (mins[c].get(level) for c in ("zeta", "zeta_omega_n", "omega_n"))
+        lower = np.maximum(z or 0.0, (zw or 0.0) / x)
+        ok = (x >= (w or 0.0)) & (lower < top)
+        ax.fill_between(x, np.minimum(lower, top), top, where=ok, fc=LEVEL_FILL[level], ec="none", lw=0,
+                        zorder=0.2)
+        parts = [f"ζ ≥ {z:g}" if z else None, f"ζωn ≥ {zw:g}\u00a0rad/s" if zw else None,
+                 f"ωn ≥ {w:g}\u00a0rad/s" if w else None]
+        texts[level] = f"Level {level}: " + ", ".join(p for p in parts if p) if any(parts) else f"Level {level}"
+    for level, lo in mins["zeta"].items():
+        ax.axhline(lo, **_LEVEL_STYLE[level])
+    for level, lo in mins["zeta_omega_n"].items():
+        ax.plot(x, lo / x, **_LEVEL_STYLE[level])
+    for level, lo in mins["omega_n"].items():
+        ax.axvline(lo, **_LEVEL_STYLE[level])
     for k, (lab, w, z) in enumerate(pts):
         ax.plot([w], [z], _MARKERS[k % len(_MARKERS)], color=f"C{k % 10}", ms=8, mfc="none", mew=1.8, label=lab,
                 zorder=4)
     ax.set_xlim(0, x[-1])
-    ax.set_ylim(0, max(0.5, zs.max() * 1.3))
+    ax.set_ylim(0, top)
     ax.set_xlabel("Dutch-roll natural frequency ωn,d [rad/s]")
     ax.set_ylabel("Dutch-roll damping ratio ζd [-]")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="upper right")
     fig.suptitle(title or f"Dutch roll, MIL-F-8785C 3.3.1.1 Table VI (class {aircraft_class}, "
                           f"category {category})", fontsize=10)
-    fit_grid(fig, [[ax]])
+    fit_grid(fig, [[ax]], right_legend=_chart_legend(fig, ax, texts))
     return fig

@@ -8,7 +8,7 @@ import numpy as np
 from phugoid.errors import PhugoidError
 from phugoid.plotting._common import new_figure
 from phugoid.plotting._layout import fit_grid
-from phugoid.plotting.poles import _PRETTY, _draw_grid, _nice_wn_levels
+from phugoid.plotting.poles import _PRETTY, _draw_grid, _draw_grid_labels, _Frame, _grid_labels, _nice_wn_levels
 
 
 def locus_plot(locus, *, zetas=(0.1, 0.2, 0.4, 0.7, 0.9), n_labels: int = 4, title=None, figsize=(7.0, 5.6)):
@@ -48,7 +48,8 @@ def locus_plot(locus, *, zetas=(0.1, 0.2, 0.4, 0.7, 0.9), n_labels: int = 4, tit
     y = max(float(np.max(np.abs(core.imag))), 0.3 * span) * 1.2
     fig = new_figure(figsize=figsize)
     ax = fig.subplots(1, 1)
-    _draw_grid(ax, (x0, x1), (-y, y), zetas, _nice_wn_levels(math.hypot(min(x0, 0.0), y)))
+    wns = _nice_wn_levels(math.hypot(min(x0, 0.0), y))
+    _draw_grid(ax, (x0, x1), (-y, y), zetas, wns)
     ax.axhline(0, color="0.3", lw=0.8)
     ax.axvline(0, color="0.3", lw=0.8)
     G = R.shape[0]
@@ -84,4 +85,6 @@ def locus_plot(locus, *, zetas=(0.1, 0.2, 0.4, 0.7, 0.9), n_labels: int = 4, tit
     fig.suptitle(title if title is not None else f"Root locus: {law}", fontsize=11)
     ax.set_title(f"K from {locus.gains[0]:.3g} to {locus.gains[-1]:.3g}; labels: K along the branches", fontsize=9)
     fit_grid(fig, [[ax]])
+    frame = _Frame(ax)        # the grid's labels at the panel's edges, off the open-loop poles
+    _draw_grid_labels(ax, frame, _grid_labels(ax, frame, zetas, wns), [], locus.open_loop)
     return fig

@@ -33,11 +33,15 @@ import sys
 
 from phugoid.errors import DataError
 
-__all__ = ["FIGURE_FORMATS", "FigurePool", "figure_bytes", "draw_figure", "default_jobs", "report_figures",
-           "PNG_COMPRESS_LEVEL", "PNG_TEXT_HINTING"]
+__all__ = ["FIGURE_FORMATS", "FigurePool", "figure_bytes", "figure_format_of", "draw_figure", "default_jobs",
+           "report_figures", "PNG_COMPRESS_LEVEL", "PNG_TEXT_HINTING"]
 
-#: Figure formats a report can embed.
-FIGURE_FORMATS = ("png", "svg")
+#: Figure formats a report can ask for: PNG, SVG, or "auto", the smaller of the two for each figure
+#: (:func:`figure_bytes`; both are drawn, so it costs the time of both).
+FIGURE_FORMATS = ("png", "svg", "auto")
+
+#: The first bytes of every PNG file (how :func:`figure_format_of` tells an "auto" figure's format).
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 #: zlib level of the PNG figures: 1 is several times faster than the default 6 and the
 #: figures (large flat areas) come out about 3 % larger.
@@ -132,17 +136,27 @@ def _canvas_class():
     return ReusingCanvas
 
 
+def figure_format_of(data: bytes) -> str:
+    """``"png"`` or ``"svg"``: the format of figure bytes (of :func:`figure_bytes`)."""
+    return "png" if data[:8] == PNG_SIGNATURE else "svg"
+
+
 def figure_bytes(fig, *, format: str = "png", dpi: int = 90) -> bytes:  # noqa: A002
-    """``fig`` saved once to bytes: PNG at ``dpi`` [dots per inch] or SVG (text as paths).
+    """``fig`` saved once to bytes: PNG at ``dpi`` [dots per inch] or SVG (text as paths), or the smaller.
 
     PNG: zlib level :data:`PNG_COMPRESS_LEVEL`, text hinting
     :data:`PNG_TEXT_HINTING`.  The figure is drawn once (it has no layout
-    engine; see :func:`phugoid.plotting._common.new_figure`).  SVG files
-    carry no date and fixed ids, so the same figure always gives the same
-    bytes.
+    engine; see :func:`phugoid.plotting._common.new_figure`); ``"auto"``
+    draws it twice, as PNG and as SVG, and returns the smaller bytes
+    (:func:`figure_format_of` tells which).  SVG files carry no date and
+    fixed ids, so the same figure always gives the same bytes.
     """
     import matplotlib
 
+    if format == "auto":
+        png = figure_bytes(fig, format="png", dpi=dpi)
+        svg = figure_bytes(fig, format="svg", dpi=dpi)
+        return svg if len(svg) < len(png) else png
     buf = io.BytesIO()
     if format == "png":
         _canvas_class()(fig)
@@ -225,7 +239,7 @@ def _warm_worker(fmt: str = "png"):  # pragma: no cover - runs in the workers
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    from phugoid.plotting import envelope, poles, time_history  # noqa: F401
+    from phugoid.plotting import envelope, maneuvers, poles, time_history  # noqa: F401
 
     figure_bytes(_warm_figure(), format=fmt, dpi=20)
     gc.freeze()     # what is set up stays: the collections of the figures' garbage skip it
@@ -297,7 +311,7 @@ class FigurePool:
     ----------
     jobs : int
         Worker processes; 1 makes and draws every figure at once, here.
-    format : {"png", "svg"}
+    format : {"png", "svg", "auto"}
         The format the workers get ready for (any can be asked for).
 
     Use it as a context manager.  On entering, one worker is forked; it

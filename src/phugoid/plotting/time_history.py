@@ -1,4 +1,4 @@
-"""Time-history figures: the Gehlot et al. (2019) grid and overlays of several responses."""
+"""Time-history figures: one column of panels on a shared time axis, inputs on top, for one or several responses."""
 from __future__ import annotations
 
 import math
@@ -6,31 +6,95 @@ import math
 import numpy as np
 
 from phugoid.errors import PhugoidError
-from phugoid.plotting._common import (DECIMATE_BUCKETS, TITLES, decimate, display_units, new_figure, template_figure,
+from phugoid.plotting._common import (DECIMATE_BUCKETS, decimate, display_units, new_figure, template_figure,
                                       variable_label)
-from phugoid.plotting._layout import fit_grid
+from phugoid.plotting._layout import fit_grid, wrap_text
+
+__all__ = ["time_history_plot", "overlay_plot", "peak_table", "panel_order", "history_title",
+           "B747_STUDY_VARIABLES", "INPUT_ORDER", "RESPONSE_ORDER"]
 
 #: Gehlot et al. (2019)'s four panels (alpha, u, theta, elevator).
 B747_STUDY_VARIABLES = ("alpha", "u", "theta", "elevator")
 
-_COLORS = {"alpha": "tab:red", "u": "tab:green", "V": "tab:green", "theta": "tab:blue",
-           "elevator": "tab:purple"}
+#: Order of the input panels (on top): controls, then wind.
+INPUT_ORDER = ("elevator", "stabilizer", "throttle", "flap", "aileron", "rudder",
+               "u_wind", "w_wind", "alpha_wind", "v_wind", "beta_wind")
+#: Order of the state and output panels: longitudinal (speed, incidence, pitch, path, load factor,
+#: position), then lateral-directional; names not listed follow in the history's order.
+RESPONSE_ORDER = ("u", "V", "w", "alpha", "q", "theta", "gamma", "n_z", "n_z_x", "h", "x",
+                  "beta", "v", "p", "r", "phi", "psi", "n_y")
+
+_COLORS = {"alpha": "tab:red", "u": "tab:green", "V": "tab:green", "theta": "tab:blue", "q": "tab:orange",
+           "gamma": "tab:brown", "n_z": "tab:pink", "h": "tab:gray", "beta": "tab:red", "p": "tab:orange",
+           "r": "tab:cyan", "phi": "tab:blue", "n_y": "tab:pink",
+           "elevator": "tab:purple", "aileron": "tab:purple", "rudder": "tab:purple"}
 _STYLES = ("-", "--", "-.", ":")
+#: Height of one panel [in] and of the title and time axis around the column [in].
+PANEL_H = 1.25
+FRAME_H = 1.0
 
 
-def _resolve(history, variables, *, strict: bool):
-    """Variables present in the history; substitute V for u and so on in the defaults."""
-    subst = {"u": ("V",), "V": ("u",), "alpha": ("w",), "theta": ("gamma",), "elevator": ("aileron", "rudder")}
+def _ordered(names, order):
+    rank = {n: k for k, n in enumerate(order)}
+    return sorted(names, key=lambda n: (rank.get(n, len(order)), list(names).index(n)))
+
+
+def panel_order(history, *, all_inputs: bool = False) -> list[str]:
+    """The panels of a history, top to bottom: its inputs, then every state and output.
+
+    Parameters
+    ----------
+    history : TimeHistory
+    all_inputs : bool
+        Keep inputs that stay zero (by default an input never moved, such as
+        the 747's stabilizer during an elevator manoeuvre, has no panel).
+
+    Returns
+    -------
+    list of str
+        Inputs in :data:`INPUT_ORDER`, then states and outputs in
+        :data:`RESPONSE_ORDER` (other names after them, in the history's order).
+    """
+    inputs = [n for n in history.input_names if all_inputs or np.any(history.get(n) != 0)]
+    responses = list(history.state_names) + list(history.output_names)
+    return _ordered(inputs, INPUT_ORDER) + _ordered(responses, RESPONSE_ORDER)
+
+
+def _moved_inputs(history) -> list[str]:
+    return [n for n in history.input_names if np.any(history.get(n) != 0)]
+
+
+def history_title(history) -> str:
+    """"AIRCRAFT, condition COND: INPUT" of a history, from its meta and name.
+
+    ``history.meta`` keys ``aircraft``, ``condition`` and ``input`` are used
+    when present; otherwise a name of the form ``AIRCRAFT/COND`` (a linear
+    model's name, the default name of a simulation) gives the aircraft and
+    condition and the input is named from the inputs that move ("elevator
+    input", or "free response" when none does).  Any other name is the title
+    as it is.
+    """
+    meta = history.meta or {}
+    ac, cond, what = meta.get("aircraft"), meta.get("condition"), meta.get("input")
+    name = history.name or ""
+    if ac is None and cond is None and "/" in name and " " not in name.strip():
+        ac, _, cond = name.strip().partition("/")
+    if ac is None and cond is None:
+        return name
+    if what is None:
+        moved = _moved_inputs(history)
+        what = f"{', '.join(moved)} input" if moved else "free response"
+    head = ", ".join(s for s in (ac, f"condition {cond}" if cond else None) if s)
+    return f"{head}: {what}" if head else what
+
+
+def _resolve(history, variables):
+    """The variables asked for, each checked to be in the history."""
     out = []
     for v in variables:
-        if v in history:
-            out.append(v)
-            continue
-        alt = next((a for a in subst.get(v, ()) if a in history and a not in variables), None)
-        if alt is not None and not strict:
-            out.append(alt)
-        elif strict:
+        if v not in history:
             raise PhugoidError(f"time history has no variable '{v}' (has: {', '.join(history.names)})")
+        out.append(v)
     return out
 
 
@@ -47,31 +111,60 @@ def _line(t, y, t_range, buckets):
     return decimate(t, y, buckets)
 
 
-def _grid(n, ncols):
-    ncols = max(1, min(ncols, n))
+def _column_shape(n, ncols):
+    ncols = max(1, min(int(ncols), n))
     return math.ceil(n / ncols), ncols
 
 
-def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int = 2,
+def _stack_axes(axes, n):
+    """The first ``n`` axes of a grid, column by column (each column a stack on the shared time axis);
+    the others hidden.  Tick labels of time on the lowest panel of each column only."""
+    nrows, ncols = axes.shape
+    used = []
+    for j in range(ncols):
+        col = [axes[i, j] for i in range(nrows) if j * nrows + i < n]
+        for i in range(nrows):
+            ax = axes[i, j]
+            shown = j * nrows + i < n
+            ax.set_visible(shown)
+            last = shown and ax is col[-1]
+            ax.tick_params(axis="x", labelbottom=last)
+            ax.set_xlabel("Time [s]" if last else "")
+        used += col
+    return used
+
+
+def _ylabel(ax, name, unit, units, panel_h_pt):
+    """The panel's y label, its words wrapped to the panel's height."""
+    from matplotlib.font_manager import FontProperties
+
+    label = variable_label(name, unit, units)
+    # measured in the label's own font (a reused axes keeps the font its last label had)
+    ax.set_ylabel(wrap_text(label, FontProperties(size=9), 0.95 * panel_h_pt), fontsize=9)
+
+
+def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int = 1,
                       title: str | None = None, figsize=None, t_range=None,
                       decimate_to: int | None = DECIMATE_BUCKETS):
-    """A grid of time histories, one variable per panel (Gehlot et al. (2019)'s layout by default).
+    """A history as a column of panels sharing the time axis: inputs on top, then every state and output.
 
     Parameters
     ----------
     history : TimeHistory
         The response.
     variables : sequence of str, optional
-        Variables to show; default ``("alpha", "u", "theta", "elevator")``
-        (with ``V`` for ``u`` and so on when the model's states differ).
+        Variables to show, top to bottom; default :func:`panel_order` (the
+        inputs that move, then the states and outputs: u, alpha, q, theta,
+        gamma, n_z, h ... or beta, p, r, phi, n_y ...).
     units : {"SI", "imperial"}
         Lengths and speeds in m, m/s or ft, ft/s; angles always in degrees.
     ncols : int
-        Panels per row.
+        Columns of panels (each a stack on its own time axis); 1 by default.
     title : str, optional
-        Figure title; the history's name by default.
+        Figure title; :func:`history_title` by default ("AIRCRAFT, condition
+        COND: INPUT").
     figsize : tuple of float, optional
-        Figure size [in].
+        Figure size [in]; by default 7.5 in wide and :data:`PANEL_H` per panel.
     t_range : tuple of float, optional
         Time axis limits [s].
     decimate_to : int or None
@@ -86,57 +179,51 @@ def time_history_plot(history, variables=None, *, units: str = "SI", ncols: int 
 
     Notes
     -----
-    Gehlot et al. (2019) (Appendix A, ``subplot(221)`` ... ``subplot(224)``) shows alpha
-    [deg], velocity [ft/s], theta [deg] and elevator [deg] against time.
+    Stacked on one time axis as flight-test records are (inputs on top), so
+    that the response to each input is read straight down the page.
+    Gehlot et al. (2019) (Appendix A) shows alpha [deg], velocity [ft/s],
+    theta [deg] and elevator [deg] against time: ``variables=B747_STUDY_VARIABLES``.
     """
-    strict = variables is not None
-    names = _resolve(history, B747_STUDY_VARIABLES if variables is None else tuple(variables), strict=strict)
+    names = panel_order(history) if variables is None else _resolve(history, tuple(variables))
     if not names:
-        raise PhugoidError("nothing to plot: none of the variables is in the time history")
-    nrows, ncols = _grid(len(names), ncols)
-    # constrained layout (drawn twice when saved): the interactive and ``simulate --plot`` figure,
-    # not in the report; its baseline image (tests/baseline) is drawn so
-    fig = new_figure(figsize=figsize or (4.2 * ncols, 2.7 * nrows), layout="constrained")
-    axes = fig.subplots(nrows, ncols, squeeze=False)
+        raise PhugoidError("nothing to plot: the time history has no variable")
+    nrows, ncols = _column_shape(len(names), ncols)
+    fig = new_figure(figsize=figsize or (7.5 if ncols == 1 else 4.6 * ncols, FRAME_H + PANEL_H * nrows))
+    axes = fig.subplots(nrows, ncols, squeeze=False, sharex="col")
+    panel_h = 72 * (fig.get_size_inches()[1] - FRAME_H) / nrows
+    used = _stack_axes(axes, len(names))
     t = history.t
-    for k, ax in enumerate(axes.flat):
-        if k >= len(names):
-            ax.set_visible(False)
-            continue
-        name = names[k]
+    for k, (ax, name) in enumerate(zip(used, names)):
         unit = history.unit(name)
         _, factor = display_units(unit, units)
-        ax.plot(*_line(t, history.get(name) * factor, t_range, decimate_to), color=_COLORS.get(name, f"C{k}"), lw=1.2,
-                label=name)
-        ax.set_xlabel("Time [s]")
-        ax.set_ylabel(variable_label(name, unit, units))
-        ax.set_title(TITLES.get(name, variable_label(name, unit, units).split(" [")[0]), fontsize=10)
+        ax.plot(*_line(t, history.get(name) * factor, t_range, decimate_to), color=_COLORS.get(name, f"C{k % 10}"),
+                lw=1.2, label=name)
+        _ylabel(ax, name, unit, units, panel_h)
         ax.grid(True, alpha=0.4)
-        if t_range is not None:
-            ax.set_xlim(*t_range)
-        else:
-            ax.set_xlim(t[0], t[-1])
-    fig.suptitle(history.name if title is None else title, fontsize=11)
+        ax.set_xlim(*(t_range if t_range is not None else (t[0], t[-1])))
+    fig.suptitle(history_title(history) if title is None else title, fontsize=11)
+    fit_grid(fig, axes)
     return fig
 
 
-def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", ncols: int = 2,
+def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", ncols: int = 1,
                  title: str | None = None, figsize=None, t_range=None, decimate_to: int | None = DECIMATE_BUCKETS):
-    """Several time histories on the same axes (e.g. exact vs approximation).
+    """Several time histories on the same panels (e.g. exact vs approximation), stacked on one time axis.
 
     Parameters
     ----------
     histories : sequence of TimeHistory
         The responses; the first is drawn solid, the others dashed, dash-dot, dotted.
     variables : sequence of str, optional
-        Variables to show; default: the states of the first history that
-        every history has.
+        Variables to show, top to bottom; default: the panels of the first
+        history (:func:`panel_order`) that another history has too (all of
+        them for one history).
     labels : sequence of str, optional
         Legend entries; the histories' names by default.
     units : {"SI", "imperial"}
         Unit system for lengths and speeds (angles in degrees).
     ncols : int
-        Panels per row.
+        Columns of panels; 1 by default.
     title : str, optional
         Figure title.
     figsize : tuple of float, optional
@@ -150,8 +237,9 @@ def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", n
     Returns
     -------
     matplotlib.figure.Figure
-        One legend, in the first panel.  A variable a history lacks (a 2x2
-        approximation has only two states) is left out of that panel.
+        One legend, under the title, outside the panels.  A variable a
+        history lacks (a 2x2 approximation has only two states) is left out
+        of that panel.
 
     Notes
     -----
@@ -168,38 +256,38 @@ def overlay_plot(histories, variables=None, *, labels=None, units: str = "SI", n
     if len(labels) != len(histories):
         raise PhugoidError(f"got {len(labels)} labels for {len(histories)} time histories")
     if variables is None:
-        names = [s for s in histories[0].state_names if any(s in h for h in histories[1:]) or len(histories) == 1]
-        names = names or list(histories[0].state_names)
+        first = panel_order(histories[0])
+        names = [s for s in first if len(histories) == 1 or any(s in h for h in histories[1:])] or first
     else:
         names = list(variables)
         for v in names:
             if not any(v in h for h in histories):
                 raise PhugoidError(f"no time history has variable '{v}'")
-    nrows, ncols = _grid(len(names), ncols)
-    fig, axes = template_figure("overlay_plot", figsize=figsize or (4.2 * ncols, 2.7 * nrows), nrows=nrows,
-                                ncols=ncols)
-    for k, ax in enumerate(axes.flat):
-        if k >= len(names):
-            ax.set_visible(False)
-            continue
-        name = names[k]
+    nrows, ncols = _column_shape(len(names), ncols)
+    size = figsize or (7.5 if ncols == 1 else 4.6 * ncols, FRAME_H + 0.25 + PANEL_H * nrows)
+    fig, axes = template_figure("overlay_plot", figsize=size, nrows=nrows, ncols=ncols, sharex="col")
+    panel_h = 72 * (size[1] - FRAME_H) / nrows
+    used = _stack_axes(axes, len(names))
+    lo = min(h.t[0] for h in histories)
+    hi = max(h.t[-1] for h in histories)
+    handles = {}
+    for ax, name in zip(used, names):
         unit = next(h.unit(name) for h in histories if name in h)
         _, factor = display_units(unit, units)
         for i, (h, lab) in enumerate(zip(histories, labels)):
             if name in h:
-                ax.plot(*_line(h.t, h.get(name) * factor, t_range, decimate_to), _STYLES[i % len(_STYLES)],
-                        color=f"C{i}", lw=1.3, label=lab)
-        ax.set_xlabel("Time [s]")
-        ax.set_ylabel(variable_label(name, unit, units))
+                (ln,) = ax.plot(*_line(h.t, h.get(name) * factor, t_range, decimate_to), _STYLES[i % len(_STYLES)],
+                                color=f"C{i}", lw=1.3, label=lab)
+                handles.setdefault(i, ln)
+        _ylabel(ax, name, unit, units, panel_h)
         ax.grid(True, alpha=0.4)
-        if t_range is not None:
-            ax.set_xlim(*t_range)
-        else:
-            ax.set_xlim(min(h.t[0] for h in histories), max(h.t[-1] for h in histories))
-    axes.flat[0].legend(fontsize=8, loc="best")
+        ax.set_xlim(*(t_range if t_range is not None else (lo, hi)))
     if title:
         fig.suptitle(title, fontsize=11)
-    fit_grid(fig, axes)
+    order = sorted(handles)
+    legend = fig.legend([handles[i] for i in order], [labels[i] for i in order], fontsize=8,
+                        ncols=min(len(order), 3), frameon=False, borderaxespad=0.0, loc="upper center")
+    fit_grid(fig, axes, top_legend=legend)
     return fig
 
 

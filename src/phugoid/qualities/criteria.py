@@ -42,6 +42,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from phugoid.errors import DataError
+from phugoid.io.tables import render
 from phugoid.qualities.mil_f_8785c import SPECIFICATION, Bands, data
 
 __all__ = [
@@ -283,14 +284,14 @@ class QualityReport:
         }
 
     def table(self) -> str:
-        """Plain-text table of the verdicts (no pandas needed).
+        """Plain-text table of the verdicts (no pandas needed), as ``phugoid qualities`` prints it.
 
         The ``unit`` column is that of the value, the margin and the Level limits of the row
         (:data:`CRITERION_UNITS`; ``-`` dimensionless).
         """
         head = ("mode", "criterion", "value", "unit", "level", "margin", "Level 1", "Level 2",
                 "Level 3", "paragraph")
-        rows = [head]
+        rows = []
         for c in self.entries():
             bands = {lv: (lo, hi) for lv, lo, hi in c.limits}
             cols = [format_band(bands.get(lv)) for lv in (1, 2, 3)]
@@ -306,12 +307,9 @@ class QualityReport:
                 *cols,
                 c.paragraph,
             ))
-        widths = [max(len(r[i]) for r in rows) for i in range(len(head))]
-        lines = [f"{self.specification}  class {self.aircraft_class}  category {self.category}"]
-        for k, r in enumerate(rows):
-            lines.append("  ".join(s.ljust(w) for s, w in zip(r, widths)).rstrip())
-            if k == 0:
-                lines.append("  ".join("-" * w for w in widths))
+        # numbers right-aligned, one format per column (phugoid.io.tables.render)
+        lines = [render(head, rows, title=f"{self.specification}  class {self.aircraft_class}  "
+                                          f"category {self.category}")]
         if any(not c.verified for c in self.modes):
             lines.append("* limits not verified against the specification's text "
                          "(see docs/flying-qualities.md)")

@@ -26,7 +26,8 @@ def aircraft_blocks(ctx: ReportContext):
     rows = [("Name", ac.name), ("Title", ac.title or "-"),
             ("Aircraft class (MIL-F-8785C)", ctx.class_category(None)[0] or "not given"),
             ("Default flight-phase category", ctx.class_category(None)[1] or "not given"),
-            ("Standard atmosphere", ac.atmosphere), ("Units of the data file", ac.units)]
+            ("Standard atmosphere", ac.atmosphere), ("Units of the data file", ac.units),
+            ("Units of this report", ctx.units)]
     if math.isfinite(geo.S):
         rows += [("Wing area S", u.area(geo.S)), ("Mean aerodynamic chord c", u.length(geo.c)),
                  ("Span b", u.length(geo.b))]

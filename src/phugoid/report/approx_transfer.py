@@ -13,6 +13,7 @@ from __future__ import annotations
 from phugoid.errors import PhugoidError
 from phugoid.linear.approx import approximations
 from phugoid.linear.transfer import condition_characteristic_equation, condition_model, transfer_function
+from phugoid.io.tables import format_columns, transfer_function_in_units as in_units
 from phugoid.report.context import ReportContext, fmt
 from phugoid.report.document import Note, Paragraph, Pre, Table, slug
 
@@ -39,8 +40,10 @@ def approx_blocks(ctx: ReportContext, cond):
             rows.append((a.mode.replace("_", " "), a.method, fmt(a.wn), fmt(a.zeta, "{:.4f}"),
                          fmt(a.tau_s), fmt(a.wn_error_pct, "{:+.2f}"), fmt(a.zeta_error_pct, "{:+.2f}"),
                          fmt(a.tau_error_pct, "{:+.2f}"), a.description or ""))
-        blocks.append(Table(("mode", "method", "ωn [rad/s]", "ζ", "τ [s]", "ωn error [%]", "ζ error [%]",
-                             "τ error [%]", "what it is"), tuple(rows),
+        header = ("mode", "method", "omega_n [rad/s]", "zeta", "tau [s]", "omega_n error [%]", "zeta error [%]",
+                  "tau error [%]", "what it is")
+        rows, _ = format_columns(header, rows)
+        blocks.append(Table(header, tuple(tuple(r) for r in rows),
                             caption=f"{axis.capitalize()} approximations against the exact modes "
                                     f"(layout of Gehlot et al. (2019) Tables 4.1-4.3)",
                             id=f"approx-{slug(cond.name)}-{axis}"))
@@ -70,6 +73,7 @@ def tf_blocks(ctx: ReportContext, cond):
             except PhugoidError as exc:
                 skipped.append(f"{out}/{inp}: {' '.join(str(exc).split())}")
                 continue
+            tf = in_units(tf, ctx.units)
             rows.append((f"{out}/{inp}", tf.factored(), fmt(tf.dc_gain, "{:.5g}"), fmt(tf.gain, "{:.5g}"),
                          tf.units["gain"]))
         for msg in skipped:
@@ -77,7 +81,7 @@ def tf_blocks(ctx: ReportContext, cond):
         if rows:
             blocks.append(Table(("output/input", "factored form k (zeros)/(poles)", "DC gain",
                                  "high-frequency gain", "unit"), tuple(rows),
-                                caption=f"Main {axis} transfer functions (SI units, radians)",
+                                caption=f"Main {axis} transfer functions ({ctx.units} units, radians)",
                                 id=f"tf-{slug(cond.name)}-{axis}"))
         else:
             blocks.append(Note(f"no {axis} control derivatives in the data: no {axis} control transfer "

@@ -19,6 +19,7 @@ per condition, optional: frequency response,  :mod:`phugoid.report.frequency`
 margins, MIL-STD-1797A pitch bandwidth
 per condition, optional: damper root loci     :mod:`phugoid.report.feedback`
 per condition, optional: turbulence           :mod:`phugoid.report.gust`
+per condition, optional: uncertainty          :mod:`phugoid.report.uncertainty`
 ============================================  ==============================================
 
 ``sections=`` (``phugoid report --sections``) picks them by the names of
@@ -40,6 +41,7 @@ from phugoid._version import __version__
 from phugoid.aircraft import Aircraft, FlightCondition
 from phugoid.errors import DataError
 from phugoid.io.aircraft_toml import load_aircraft
+from phugoid.io.uncertainty_toml import aircraft_uncertainty
 from phugoid.plotting.pool import FIGURE_FORMATS, FigurePool, default_jobs, report_figures
 from phugoid.report.aircraft_data import aircraft_blocks, trim_blocks, validity_blocks
 from phugoid.report.approx_transfer import approx_blocks, tf_blocks
@@ -51,6 +53,7 @@ from phugoid.report.frequency import frequency_blocks
 from phugoid.report.gust import gust_blocks
 from phugoid.report.modes import mode_blocks, pole_blocks, qualities_blocks, qualities_summary_blocks
 from phugoid.report.responses import response_blocks
+from phugoid.report.uncertainty import uncertainty_blocks
 
 __all__ = ["build_report", "select_sections", "SECTIONS", "DEFAULT_SECTIONS", "OPTIONAL_SECTIONS"]
 
@@ -67,11 +70,12 @@ SECTIONS = {
     "frequency": "per condition: Bode diagrams, margins, MIL-STD-1797A pitch bandwidth (optional)",
     "feedback": "per condition: root loci of a pitch-rate damper and a yaw damper (optional)",
     "gust": "per condition: RMS response to turbulence, gust spectra (optional)",
+    "uncertainty": "per condition: Monte Carlo over uncertain derivatives, Level probabilities (optional)",
     "envelope": "flight envelope (several conditions)",
     "notes": "validity of the analysis",
 }
 #: Sections a report holds only when asked for.
-OPTIONAL_SECTIONS = ("frequency", "feedback", "gust")
+OPTIONAL_SECTIONS = ("frequency", "feedback", "gust", "uncertainty")
 #: The sections of a report when none are named.
 DEFAULT_SECTIONS = tuple(n for n in SECTIONS if n not in OPTIONAL_SECTIONS)
 
@@ -87,12 +91,13 @@ CONDITION_SECTIONS = (
     ("frequency", "Frequency response and pitch bandwidth", "freq", frequency_blocks),
     ("feedback", "Feedback: pitch-rate and yaw dampers", "feedback", feedback_blocks),
     ("gust", "Turbulence (MIL-F-8785C)", "gust", gust_blocks),
+    ("uncertainty", "Uncertainty: how sure the verdicts are", "unc", uncertainty_blocks),
 )
 
 
 def _optional_figures(conds, selected) -> int:
     """Figures the optional sections add: three Bode diagrams, two loci and one spectra chart a condition."""
-    per = {"frequency": 3, "feedback": 2, "gust": 1}
+    per = {"frequency": 3, "feedback": 2, "gust": 1, "uncertainty": 1}
     return len(conds) * sum(per[n] for n in OPTIONAL_SECTIONS if n in selected)
 
 
@@ -177,7 +182,7 @@ def _document(ctx: ReportContext, selected=DEFAULT_SECTIONS, inputs="auto") -> D
 def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None, category: str | None = None,
                  figures: bool = True, envelope: bool = True, dpi: int = 90, progress=None,
                  cap_form: str = "8785C", figure_format: str = "png", jobs: int | None = None,
-                 pool: FigurePool | None = None, sections=None, inputs="auto") -> Document:
+                 pool: FigurePool | None = None, sections=None, inputs="auto", units: str | None = None) -> Document:
     """The report of an aircraft as a :class:`~phugoid.report.document.Document`.
 
     Parameters
@@ -199,8 +204,9 @@ def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None
         Progress callback for the envelope sweeps (:class:`phugoid.envelope.progress.StderrProgress`).
     cap_form : {"8785C", "1797"}
         Short-period frequency criterion.
-    figure_format : {"png", "svg"}
-        Format of the embedded figures.
+    figure_format : {"png", "svg", "auto"}
+        Format of the embedded figures; "auto": for each figure the smaller of its PNG and SVG
+        (both are drawn).
     jobs : int, optional
         Worker processes making and drawing the figures
         (:class:`~phugoid.plotting.pool.FigurePool`, forked when the report
@@ -214,13 +220,17 @@ def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None
         get ready meanwhile.  The caller closes it.
     sections : str or sequence of str, optional
         The sections to include, by the names of :data:`SECTIONS` (``"all"``:
-        every one; ``"default"``: :data:`DEFAULT_SECTIONS`, the default); see
+        every one; ``"default"``: :data:`DEFAULT_SECTIONS`, the default, with
+        ``uncertainty`` added when the aircraft file has an ``[uncertainty]`` table); see
         :func:`select_sections`.  The report keeps its own order.
     inputs : ReportInputs, None or "auto"
         The elevator inputs of the time responses (:func:`phugoid.report.inputs.choose_inputs`,
         which ``phugoid report --maneuver/--input`` calls); ``"auto"`` (the default): the
         aircraft file's ``[report]`` table, else the built-in 747's study manoeuvres or, for any
         other aircraft, inputs sized to it; None: the 747 study's manoeuvres.
+    units : {"SI", "imperial"}, optional
+        Unit system of every number shown (trim data, transfer-function gains, figures, envelope
+        altitudes); default the aircraft file's (``phugoid report --units``).
 
     Returns
     -------
@@ -235,11 +245,13 @@ def build_report(aircraft, conditions=None, *, aircraft_class: str | None = None
     if figure_format not in FIGURE_FORMATS:
         raise DataError(f"unknown figure format {figure_format!r}; expected one of {', '.join(FIGURE_FORMATS)}")
     selected = select_sections(sections)
+    if sections is None and aircraft_uncertainty(aircraft) is not None:   # the file asks for it
+        selected = select_sections(selected + ("uncertainty",))
 
     def document(p):
         ctx = ReportContext(aircraft, conds, aircraft_class=aircraft_class, category=category, figures=figures,
                             envelope=envelope, dpi=dpi, progress=progress, cap_form=cap_form,
-                            figure_format=figure_format, pool=p)
+                            figure_format=figure_format, pool=p, units=units)
         return _document(ctx, selected, inputs)
 
     if pool is not None:

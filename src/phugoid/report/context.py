@@ -20,13 +20,13 @@ import math
 import traceback
 
 from phugoid.aircraft import Aircraft, FlightCondition
-from phugoid.errors import PhugoidError
+from phugoid.errors import DataError, PhugoidError
 from phugoid.linear.forms import lateral_model, longitudinal_model, n_alpha
 from phugoid.linear.modes import find_modes
 from phugoid.qualities import evaluate_modes, format_level
 from phugoid.report.document import Figure, Note, Section
-from phugoid.plotting.pool import FIGURE_FORMATS, FigurePool
-from phugoid.units import FT, LBF, SLUG
+from phugoid.plotting.pool import FIGURE_FORMATS, FigurePool, figure_format_of
+from phugoid.units import FT, LBF, SLUG, UNIT_SYSTEMS
 
 __all__ = ["ReportContext", "Units", "MODE_TITLES", "fmt", "level_cells"]
 
@@ -144,14 +144,18 @@ class ReportContext:
         Progress callback of the envelope sweeps.
     cap_form : {"8785C", "1797"}
         Short-period frequency criterion.
-    figure_format : {"png", "svg"}
-        Format of the embedded figures.
+    figure_format : {"png", "svg", "auto"}
+        Format of the embedded figures ("auto": the smaller of PNG and SVG, figure by figure).
     pool : FigurePool, optional
         Makes and draws the figures (default: each at once, in this process).
+    units : {"SI", "imperial"}, optional
+        Unit system of every number the report shows (tables, figures, transfer-function gains);
+        default the aircraft file's (``aircraft.units``).  Held as :attr:`units`, with the cell
+        formatter :attr:`u` (:class:`Units`).
     """
 
     def __init__(self, aircraft: Aircraft, conditions, *, aircraft_class, category, figures, envelope, dpi,
-                 progress, cap_form, figure_format="png", pool=None):
+                 progress, cap_form, figure_format="png", pool=None, units=None):
         if figure_format not in FIGURE_FORMATS:
             raise PhugoidError(f"unknown figure format {figure_format!r}; expected one of "
                                f"{', '.join(FIGURE_FORMATS)}")
@@ -166,7 +170,13 @@ class ReportContext:
         self.cap_form = cap_form
         self.figure_format = figure_format
         self.pool = pool if pool is not None else FigurePool(1)
-        self.u = Units(aircraft.units)
+        if units is None:
+            units = aircraft.units if aircraft.units in UNIT_SYSTEMS else "SI"
+        if units not in UNIT_SYSTEMS:
+            raise DataError(f"unknown unit system {units!r}; expected one of {', '.join(UNIT_SYSTEMS)}",
+                            key="units")
+        self.units = units
+        self.u = Units(units)
         self.problems: list[str] = []
         self._problem_keys: list[int] = []   # order of the builder that recorded each problem
         self._built = {}                     # id of a section built by safe -> (order, title, id)
@@ -227,8 +237,9 @@ class ReportContext:
                 except Exception as exc:  # noqa: BLE001 - as safe() would have caught it
                     failed = failed or exc
                     continue
-                size = (round(w * self.dpi), round(h * self.dpi)) if b.format == "svg" else (0, 0)
-                blocks.append(Figure(data=data, caption=b.caption, alt=b.caption, id=b.id, format=b.format,
+                fmt_ = figure_format_of(data) if b.format == "auto" else b.format   # auto: the smaller one
+                size = (round(w * self.dpi), round(h * self.dpi)) if fmt_ == "svg" else (0, 0)
+                blocks.append(Figure(data=data, caption=b.caption, alt=b.caption, id=b.id, format=fmt_,
                                      width=size[0], height=size[1]))
             subs = tuple(fill(x) for x in s.subsections)
             if failed is not None:

@@ -10,6 +10,7 @@ like GE (1964), Table 3.7, and the Levels over the grid.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from functools import partial
 
@@ -29,19 +30,21 @@ __all__ = ["envelope_blocks", "envelope_grid", "envelope_levels"]
 _T2_FOOTNOTE = "T2 (time to double) shown negative, as in GE (1964)."
 
 
-def envelope_grid(aircraft: Aircraft, data) -> tuple[np.ndarray, np.ndarray]:
+def envelope_grid(aircraft: Aircraft, data, *, units: str | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Mach numbers and altitudes [m] of the report's envelope charts.
 
     Mach: from 0.2 below the lowest tabulated Mach number (not below 0.1)
     to the highest one, in steps of 0.025; altitudes: sea level to two
     steps above the highest tabulated altitude, in steps of 10,000 ft
-    (3,000 m for SI files), plus the tabulated ones.
+    (3,000 m in SI units), plus the tabulated ones.
 
     Parameters
     ----------
     aircraft : Aircraft
     data : phugoid.envelope.tabulated.TableData
         The aircraft's Mach-altitude table (``mach_nodes``, ``altitude_nodes`` [m]).
+    units : {"SI", "imperial"}, optional
+        Unit system of the charts, which sets the altitude step; default the aircraft file's.
 
     Returns
     -------
@@ -51,10 +54,16 @@ def envelope_grid(aircraft: Aircraft, data) -> tuple[np.ndarray, np.ndarray]:
     mn, mx = float(np.min(data.mach_nodes)), float(np.max(data.mach_nodes))
     lo = max(0.1, mn - 0.2)
     mach = np.unique(np.round(np.concatenate([np.arange(lo, mx + 1e-9, 0.025), data.mach_nodes]), 6))
-    step = 10000 * FT if aircraft.units == "imperial" else 3000.0
+    step = 10000 * FT if (units or aircraft.units) == "imperial" else 3000.0
     top = float(np.max(data.altitude_nodes)) + 2 * step
     alt = np.unique(np.round(np.concatenate([np.arange(0.0, top + 1e-6, step), data.altitude_nodes]), 6))
     return mach, alt
+
+
+def _sweep(ctx: ReportContext, *args, **kw):
+    """:func:`~phugoid.envelope.sweep.sweep` with the result in the report's unit system (its altitudes
+    in ft or m in the charts and tables)."""
+    return dataclasses.replace(sweep(ctx.ac, *args, **kw), units=ctx.units)
 
 
 def _coarse(mach, n=5):
@@ -66,14 +75,14 @@ def _coarse(mach, n=5):
 
 def _grid_sweeps(ctx: ReportContext, data, cat, blocks):
     """Interpolated sweep over the grid: (results for the charts, chart groups, result for the tables)."""
-    mach, alt = envelope_grid(ctx.ac, data)
-    res = sweep(ctx.ac, mach=mach, altitude=alt, method="interpolate", progress=ctx.progress)
+    mach, alt = envelope_grid(ctx.ac, data, units=ctx.units)
+    res = _sweep(ctx, mach=mach, altitude=alt, method="interpolate", progress=ctx.progress)
     blocks.append(Paragraph(
         f"The conditions form a Mach-altitude grid ({', '.join(data.conditions)}): the nondimensional "
         f"derivatives are interpolated bilinearly in Mach and altitude and held at the nearest tabulated "
         f"value outside the tabulated range (dashed lines and '*' in the tables: extrapolated). "
         f"At each point C_L1 = W/(q̄S) in level flight."))
-    tab_res = sweep(ctx.ac, mach=_coarse(mach), altitude=alt, method="interpolate")
+    tab_res = _sweep(ctx, mach=_coarse(mach), altitude=alt, method="interpolate")
     return [res], [(cat, [res])], tab_res
 
 
@@ -89,7 +98,7 @@ def _held_sweeps(ctx: ReportContext, eligible, blocks):
     for c in eligible:
         m = np.linspace(max(0.05, 0.7 * c.mach), min(0.95, 1.3 * c.mach), 13)
         m = np.unique(np.append(m, c.mach))
-        r = sweep(ctx.ac, mach=m, altitude=[c.altitude], method="hold", condition=c.name, progress=ctx.progress)
+        r = _sweep(ctx, mach=m, altitude=[c.altitude], method="hold", condition=c.name, progress=ctx.progress)
         results.append(r)
         by_cat.setdefault(ctx.class_category(c)[1], []).append(r)
     return results, list(by_cat.items())
@@ -100,10 +109,10 @@ def _held_tables(ctx: ReportContext, results):
     blocks = []
     for r in results:
         c = r.data.conditions[0]
-        r = sweep(ctx.ac, mach=np.unique(np.append(_coarse(r.mach), r.data.mach_nodes)), altitude=r.altitude,
-                  method="hold", condition=c)
+        r = _sweep(ctx, mach=np.unique(np.append(_coarse(r.mach), r.data.mach_nodes)), altitude=r.altitude,
+                   method="hold", condition=c)
         for axis in r.axes:
-            header, rows = r.table_rows(axis)
+            header, rows = r.table_rows(axis, units=ctx.units)
             blocks.append(Table(tuple(header), tuple(tuple(x) for x in rows),
                                 caption=f"{axis.capitalize()} modes, derivatives of '{c}' held "
                                         f"(layout of GE (1964), Table 3.7; * away from the tabulated point)",
@@ -163,7 +172,7 @@ def envelope_blocks(ctx: ReportContext):
                                   id=f"fig-envelope-{mode}" + (f"-{slug(gcat or '')}" if len(groups) > 1 else "")))
     if tab_res is not None:
         for axis in tab_res.axes:
-            header, rows = tab_res.table_rows(axis)
+            header, rows = tab_res.table_rows(axis, units=ctx.units)
             blocks.append(Table(tuple(header), tuple(tuple(r) for r in rows),
                                 caption=f"{axis.capitalize()} modes over the envelope, laid out like GE (1964), "
                                         f"Table 3.7 (* derivatives extrapolated)",

@@ -14,8 +14,7 @@ from __future__ import annotations
 from functools import partial
 
 from phugoid.errors import PhugoidError
-from phugoid.io.tables import mode_header, mode_rows
-from phugoid.units import UNIT_SYSTEMS
+from phugoid.io.tables import format_columns, mode_header, mode_rows
 from phugoid.qualities import MODES, format_band
 from phugoid.report.context import MODE_TITLES, ReportContext, fmt, level_cells
 from phugoid.report.document import Note, Table, slug
@@ -27,11 +26,11 @@ def mode_blocks(ctx: ReportContext, cond):
     """"Modes": one table per axis, laid out like GE (1964), Table 3.7."""
     blocks = []
     for axis, tab in ctx.mode_tables(cond).items():
-        units = ctx.ac.units if ctx.ac.units in UNIT_SYSTEMS else "SI"   # phi/v in the file's units
-        rows = mode_rows(tab, units)
-        hdr = list(mode_header(units))
+        rows = mode_rows(tab, ctx.units)          # phi/v in the report's unit system
+        hdr = list(mode_header(ctx.units))
         if axis != "lateral":
             hdr, rows = hdr[:-1], [r[:-1] for r in rows]
+        rows, _ = format_columns(hdr, rows)       # one number format per column
         rows = [[r[0].replace("_", " ")] + r[1:] for r in rows]
         notes = [m.note for m in tab.modes if m.note and m.name == "aperiodic"]
         blocks.append(Table(tuple(hdr), tuple(tuple(r) for r in rows),

@@ -35,8 +35,20 @@ __all__ = ["response_blocks"]
 BACKEND = "numpy"
 
 
-def _longitudinal(ctx: ReportContext, cond, overlay_plot, choice=None):
-    units = ctx.ac.units
+#: Rows of the response figures (:func:`phugoid.plotting.maneuvers.maneuver_grid_plot`, one column per
+#: manoeuvre): the input on top, then the states and the load factor.
+LON_ROWS = ("elevator", "u", "alpha", "q", "theta", "n_z")
+LON_FREE_ROWS = ("u", "alpha", "q", "theta")
+LAT_ROWS = ("aileron", "rudder", "beta", "p", "r", "phi")
+
+
+def _where(ctx: ReportContext, cond) -> str:
+    """"AIRCRAFT, condition COND" of a figure title."""
+    return f"{ctx.ac.name}, condition {cond.name}"
+
+
+def _longitudinal(ctx: ReportContext, cond, grid_plot, choice=None):
+    units = ctx.units       # the report's unit system (phugoid report --units)
     lon = longitudinal_model(ctx.ac, cond)
     if "elevator" not in lon.inputs:
         t = np.linspace(0.0, 200.0, 8001)
@@ -44,12 +56,12 @@ def _longitudinal(ctx: ReportContext, cond, overlay_plot, choice=None):
                 simulate_linear(lon, t, x0={"u": 0.05 * lon.V0}, name="u(0) = 5 % of V", backend=BACKEND)]
         return [Note("the data file has no elevator derivatives: the standard elevator manoeuvres "
                      "cannot be flown; free responses to initial disturbances are shown instead", "missing"),
-                ctx.fig(partial(overlay_plot, hist, ("alpha", "u", "theta", "q"), labels=[h.name for h in hist],
-                                units=units, title=f"{ctx.ac.name}/{cond.name}: free longitudinal responses"),
+                ctx.fig(partial(grid_plot, hist, LON_FREE_ROWS, labels=[h.name for h in hist],
+                                units=units, title=f"{_where(ctx, cond)}: free longitudinal responses"),
                         "Longitudinal free responses to alpha(0) = 1 deg and u(0) = 5 % of V",
                         id=f"fig-lon-{slug(cond.name)}")]
     if choice is not None and not choice.maneuvers:
-        return _longitudinal_shaped(ctx, cond, overlay_plot, lon, choice)
+        return _longitudinal_shaped(ctx, cond, grid_plot, lon, choice)
     names = choice.maneuvers if choice is not None else tuple(B747_STUDY_MANEUVERS)
     hist, labels = [], []
     for name in names:
@@ -57,8 +69,8 @@ def _longitudinal(ctx: ReportContext, cond, overlay_plot, choice=None):
         t, de = b747_study_maneuver(name)
         hist.append(simulate_linear(lon, t, {"elevator": de}, name=f"{name}: {what}", backend=BACKEND))
         labels.append(f"{name}: {what}")
-    blocks = [ctx.fig(partial(overlay_plot, hist, ("alpha", "u", "theta", "elevator"), labels=labels, units=units,
-                              title=f"{ctx.ac.name}/{cond.name}: elevator manoeuvres of Gehlot et al. (2019)"),
+    blocks = [ctx.fig(partial(grid_plot, hist, LON_ROWS, labels=labels, units=units,
+                              title=f"{_where(ctx, cond)}: elevator manoeuvres of Gehlot et al. (2019)"),
                       _study_caption(names, choice), id=f"fig-lon-{slug(cond.name)}")]
     peaks = []
     for h, lab in zip(hist, labels):
@@ -81,16 +93,16 @@ def _study_caption(names, choice):
             f"(chosen by {choice.origin}; their 2-4 deg suit the 747, not necessarily this aircraft)")
 
 
-def _longitudinal_shaped(ctx: ReportContext, cond, overlay_plot, lon, choice: ReportInputs):
+def _longitudinal_shaped(ctx: ReportContext, cond, grid_plot, lon, choice: ReportInputs):
     """One elevator input, sized by :func:`~phugoid.report.inputs.elevator_input` where not given."""
     fl = elevator_input(lon, ctx.mode_tables(cond)["longitudinal"], choice)
     h = simulate_linear(lon, fl.t, {"elevator": fl.u}, name=fl.label, backend=BACKEND)
     has_nz = "n_z" in h
-    variables = ("alpha", "u", "theta", "q") + (("n_z",) if has_nz else ()) + ("elevator",)
+    variables = LON_ROWS if has_nz else tuple(v for v in LON_ROWS if v != "n_z")
     nz = f"; simulated peak n_z {_peak_nz(h):.3g} g" if has_nz else ""
     caption = (f"Longitudinal response to an {fl.label} ({fl.why}{nz}), 0-{fl.t[-1]:g} s")
-    blocks = [ctx.fig(partial(overlay_plot, [h], variables, labels=[fl.label], units=ctx.ac.units,
-                              title=f"{ctx.ac.name}/{cond.name}: {fl.label}"),
+    blocks = [ctx.fig(partial(grid_plot, [h], variables, labels=[fl.label], units=ctx.units,
+                              title=f"{_where(ctx, cond)}: {fl.label}"),
                       caption, id=f"fig-lon-{slug(cond.name)}")]
     a, ta = h.peak("alpha")
     th, tt = h.peak("theta")
@@ -108,23 +120,23 @@ def _peak_nz(h) -> float:
     return float(np.max(np.abs(h["n_z"])))
 
 
-def _lateral_sized(ctx: ReportContext, cond, overlay_plot, lat):
+def _lateral_sized(ctx: ReportContext, cond, grid_plot, lat):
     flown = lateral_inputs(lat, ctx.mode_tables(cond)["lateral"])
     hist = [simulate_linear(lat, f.t, {f.input: f.u}, name=f.label, backend=BACKEND) for f in flown]
     if not hist:
         t = np.linspace(0.0, 30.0, 3001)
         hist.append(simulate_linear(lat, t, x0={"beta": 1.0 * DEG}, name="beta(0) = 1 deg", backend=BACKEND))
     why = "; ".join(f"{f.label} ({f.why})" for f in flown) or "beta(0) = 1 deg"
-    return [ctx.fig(partial(overlay_plot, hist, ("beta", "p", "r", "phi"), labels=[h.name for h in hist],
-                            units=ctx.ac.units, title=f"{ctx.ac.name}/{cond.name}: lateral responses"),
+    return [ctx.fig(partial(grid_plot, hist, LAT_ROWS, labels=[h.name for h in hist],
+                            units=ctx.units, title=f"{_where(ctx, cond)}: lateral responses"),
                     f"Lateral-directional responses: {why}, 0-{hist[0].t[-1]:g} s",
                     id=f"fig-lat-{slug(cond.name)}")]
 
 
-def _lateral(ctx: ReportContext, cond, overlay_plot, sized=False):
+def _lateral(ctx: ReportContext, cond, grid_plot, sized=False):
     lat = lateral_model(ctx.ac, cond)
     if sized:
-        return _lateral_sized(ctx, cond, overlay_plot, lat)
+        return _lateral_sized(ctx, cond, grid_plot, lat)
     t = np.linspace(0.0, 30.0, 3001)
     hist = []
     if "rudder" in lat.inputs:
@@ -135,8 +147,8 @@ def _lateral(ctx: ReportContext, cond, overlay_plot, sized=False):
                                     name="aileron pulse 2 deg, 1 s", backend=BACKEND))
     if not hist:
         hist.append(simulate_linear(lat, t, x0={"beta": 1.0 * DEG}, name="beta(0) = 1 deg", backend=BACKEND))
-    return [ctx.fig(partial(overlay_plot, hist, ("beta", "p", "r", "phi"), labels=[h.name for h in hist],
-                            units=ctx.ac.units, title=f"{ctx.ac.name}/{cond.name}: lateral responses"),
+    return [ctx.fig(partial(grid_plot, hist, LAT_ROWS, labels=[h.name for h in hist],
+                            units=ctx.units, title=f"{_where(ctx, cond)}: lateral responses"),
                     "Lateral-directional responses (" + "; ".join(h.name for h in hist) + ")",
                     id=f"fig-lat-{slug(cond.name)}")]
 
@@ -153,16 +165,16 @@ def response_blocks(ctx: ReportContext, cond, inputs: ReportInputs | None | str 
         five manoeuvres and its lateral doublet and pulse; ``"auto"``: as chosen for ``ctx.ac``
         by its ``[report]`` table or, without one, by whether it is the built-in 747.
     """
-    from phugoid.plotting import overlay_plot
+    from phugoid.plotting.maneuvers import maneuver_grid_plot as grid_plot
 
     choice = choose_inputs(ctx.ac) if isinstance(inputs, str) else inputs
     # the built-in 747 keeps its study's lateral inputs whatever is flown on the elevator
     sized_lateral = inputs is not None and not is_study_aircraft(ctx.ac)
     blocks = []
     if "longitudinal" in cond.axes_available:
-        blocks += _longitudinal(ctx, cond, overlay_plot, choice)
+        blocks += _longitudinal(ctx, cond, grid_plot, choice)
     if "lateral" in cond.axes_available:
-        blocks += _lateral(ctx, cond, overlay_plot, sized_lateral)
+        blocks += _lateral(ctx, cond, grid_plot, sized_lateral)
     if not blocks:
         blocks.append(Note("no model to simulate at this condition", "missing"))
     return blocks

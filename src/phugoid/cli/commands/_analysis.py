@@ -8,9 +8,13 @@ from phugoid.errors import PhugoidError
 AXES = ("longitudinal", "lateral")
 
 
-def add_common(p, *, theta1=True, axes=True, form="matrix"):
-    from phugoid.cli.common import add_aircraft_args
+def add_common(p, *, theta1=True, axes=True, form="matrix", units=""):
+    """The options every analysis command has; ``units``: which of its numbers follow ``--units``
+    (:func:`phugoid.cli.common.add_units_arg`)."""
+    from phugoid.cli.common import add_aircraft_args, add_units_arg
     add_aircraft_args(p, all_flag=False, form=form)
+    add_units_arg(p, units or "no number of this command has a length, force or mass in its unit "
+                  "(rad/s, s, %%), so the system changes nothing here")
     if axes:
         p.add_argument("--axes", default="longitudinal", metavar="AXES",
                        help="longitudinal (default) or lateral")

@@ -11,7 +11,7 @@ DESCRIPTION = (HELP + ". Methods: short period stengel, napolitano, literal, nel
 
 
 def add_arguments(p):
-    add_common(p)
+    add_common(p)   # --units: omega_n, zeta, tau and % errors have no length in their unit
 
 
 def run(args) -> int:

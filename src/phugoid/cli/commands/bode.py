@@ -1,14 +1,15 @@
 """`phugoid bode`: frequency response of an output/input pair (Bode or Nichols), margins, pitch bandwidth."""
 from __future__ import annotations
 
-from phugoid.cli.common import add_aircraft_args, add_dpi_arg, finite_float
+from phugoid.cli.common import add_aircraft_args, add_dpi_arg, add_figure_format_arg, add_units_arg, finite_float
 
 NAME = "bode"
 HELP = "frequency response output/input: gain and phase, margins of a closed loop, MIL-STD-1797A bandwidth"
 DESCRIPTION = (HELP + ". Outputs: u, V, alpha, w, q, theta, gamma, n_z (longitudinal); beta, v, p, r, phi "
                "(lateral). Inputs: the model's controls and wind_V, wind_alpha, wind_beta. --loop-gain K reports "
                "the gain and phase margins of the loop INPUT = v + K OUTPUT (return ratio -K G; the sign of "
-               "`phugoid locus`). Gain in dB of the SI ratio (rad, m/s, g), phase in degrees.")
+               "`phugoid locus`). Gain in dB of the ratio in the --units system (rad, m/s or ft/s, g), phase "
+               "in degrees.")
 
 
 def add_arguments(p):
@@ -30,7 +31,10 @@ def add_arguments(p):
     p.add_argument("--nichols", action="store_true", help="with --plot: a Nichols chart instead of a Bode diagram")
     p.add_argument("--plot", metavar="FILE", help="save the figure (.png, .pdf, .svg)")
     add_dpi_arg(p)
+    add_figure_format_arg(p)
     p.add_argument("--format", choices=("table", "json", "csv"), default="table")
+    add_units_arg(p, "the gain of a speed output or input (u, V, w, v; wind_V) and --loop-gain K [input per "
+                     "output unit]")
 
 
 def frequencies(args, poles):
@@ -51,10 +55,13 @@ def frequencies(args, poles):
 
 
 def run(args) -> int:
+    import dataclasses
+
     import numpy as np
 
     from phugoid.cli.commands._analysis import load
-    from phugoid.cli.common import dumps, figure_format, save_figure
+    from phugoid.cli.common import dumps, figure_format_for, output_units, save_figure
+    from phugoid.io.tables import display_unit
     from phugoid.errors import ModelError, PhugoidError
     from phugoid.io.outputs import FIGURE_FORMATS, OutputFiles
     from phugoid.linear.frequency import frequency_response
@@ -69,14 +76,19 @@ def run(args) -> int:
     ac, cond = load(args)
     with OutputFiles(protect=[("aircraft file", ac.path or None)]) as outputs:
         tmp = outputs.add(args.plot, flag="--plot", formats=FIGURE_FORMATS) if args.plot else None
+        fmt = figure_format_for(args, args.plot, "--plot") if args.plot else None
         model = condition_model(ac, cond, axes_of_output(args.output))
         w = frequencies(args, model.eigenvalues())
         fr = frequency_response(model, args.output, args.input, w, delay_s=args.delay_s)
         if not np.any(fr.response):
             raise ModelError(f"{args.output} does not respond to {args.input} in this model (zero response)")
+        # the ratio in the output unit system: G x f_y / f_u (a K given in it is K x f_u / f_y in SI)
+        units = output_units(args, ac)
+        (yu, fy), (uu, fu) = display_unit(fr.output_unit, units), display_unit(fr.input_unit, units)
         loop = margins = None
         if args.loop_gain is not None:
-            loop = frequency_response(model, args.output, args.input, w, gain=-args.loop_gain, delay_s=args.delay_s)
+            loop = frequency_response(model, args.output, args.input, w, gain=-args.loop_gain * fy / fu,
+                                      delay_s=args.delay_s)
             margins = loop.margins()
         bw = grade = None
         if args.bandwidth:
@@ -84,13 +96,16 @@ def run(args) -> int:
 
             bw = pitch_bandwidth(model, output="theta", input=args.input, delay_s=args.delay_s)
             grade = grade_bandwidth(bw, category=args.bandwidth) if bw.omega_bw is not None else None
+        if fy / fu != 1.0 or (yu, uu) != (fr.output_unit, fr.input_unit):
+            fr = dataclasses.replace(fr, response=fr.response * (fy / fu), output_unit=yu, input_unit=uu,
+                                     evaluate=None)
         if tmp is not None:
             from phugoid.plotting.bode import bode_plot, nichols_plot
 
             title = f"{ac.name} {cond.name}: {args.output}/{args.input}"
             shown = loop if loop is not None else fr
             fig = (nichols_plot if args.nichols else bode_plot)(shown, margins=margins, title=title)
-            save_figure(fig, tmp, fmt=figure_format(args.plot), dpi=args.dpi)
+            save_figure(fig, tmp, fmt=fmt, dpi=args.dpi)
         outputs.commit()
     _print(args, ac, cond, fr, margins, bw, grade, dumps)
     return 0

@@ -11,7 +11,8 @@ HELP = "linearise the nonlinear model at a trim point: F and G (numerical or Ste
 DESCRIPTION = (
     "Trim the nonlinear model (as `phugoid trim`), then linearise it: central differences "
     "(--method numerical, any form) or Stengel's term-by-term hybrid-form formulas (--method analytical). "
-    "Prints F and G with state and input names, SI units and radians, and the eigenvalues.")
+    "Prints F and G with state and input names and units (speeds and altitudes in the --units system, default "
+    "the aircraft file's; angles in radians), and the eigenvalues.")
 
 
 def add_arguments(p):
@@ -31,20 +32,42 @@ def _matrix(M, rows, cols):
     return "\n".join(out)
 
 
+def in_units(J, units):
+    """The Jacobians ``J`` with the states and inputs in ``units``: F' = D F D^-1, G' = D G E^-1,
+    L' = D L W^-1 with D, E, W the diagonal factors of :func:`phugoid.io.tables.display_unit`
+    (ft per m for a speed or altitude state; the eigenvalues do not change)."""
+    import dataclasses
+
+    from phugoid.io.tables import display_unit
+
+    def scale(names):
+        shown = [display_unit(u, units) for u in names]
+        return [s[0] for s in shown], np.array([s[1] for s in shown])
+
+    su, d = scale(J.state_units)
+    iu, e = scale(J.input_units)
+    wu, k = scale(J.disturbance_units)
+    L = J.L * d[:, None] / k[None, :] if np.size(J.L) else J.L
+    return dataclasses.replace(J, F=J.F * d[:, None] / d[None, :], G=J.G * d[:, None] / e[None, :], L=L,
+                               state_units=tuple(su), input_units=tuple(iu), disturbance_units=tuple(wu))
+
+
 def run(args) -> int:
     from phugoid.nonlinear.linearize import linearize
 
+    from phugoid.cli.commands.trim import json_doc
+
     pt = trim_from_args(args)
-    J = linearize(pt, form=args.form, method=args.method)
+    J = in_units(linearize(pt, form=args.form, method=args.method), args.units)
     ev = np.linalg.eigvals(J.F)
     if args.format == "json":
-        d = J.to_dict()
-        d["trim"] = pt.to_dict()
+        d = {"units": args.units, **J.to_dict()}
+        d["trim"] = json_doc(pt, args.units)
         d["eigenvalues"] = [[float(e.real), float(e.imag)] for e in ev]
         print(dumps(d))
         return 0
     srows = [f"{s}_dot" for s in J.states]
-    print(f"{J.name}: {pt.kind} trim, {args.form} form, {args.method} Jacobians (SI units, radians)")
+    print(f"{J.name}: {pt.kind} trim, {args.form} form, {args.method} Jacobians ({args.units} units, radians)")
     print("states: " + ", ".join(f"{s} [{u}]" for s, u in zip(J.states, J.state_units)))
     print("inputs: " + ", ".join(f"{s} [{u}]" for s, u in zip(J.inputs, J.input_units)))
     print("\nF = df/dx")

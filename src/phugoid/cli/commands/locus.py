@@ -1,7 +1,7 @@
 """`phugoid locus`: close a feedback loop OUTPUT -> INPUT and follow the poles against the gain."""
 from __future__ import annotations
 
-from phugoid.cli.common import add_aircraft_args, add_dpi_arg, finite_float
+from phugoid.cli.common import add_aircraft_args, add_dpi_arg, add_figure_format_arg, finite_float
 
 NAME = "locus"
 HELP = "root locus of a feedback loop (q:elevator, r:rudder with washout, alpha or n_z:elevator)"
@@ -46,6 +46,7 @@ def add_arguments(p):
                    "tau s/(tau s + 1) [s]")
     p.add_argument("--plot", metavar="FILE", help="save the locus figure (.png, .pdf, .svg)")
     add_dpi_arg(p)
+    add_figure_format_arg(p)
     p.add_argument("--format", choices=("table", "json"), default="table")
 
 
@@ -54,7 +55,7 @@ def run(args) -> int:
 
     from phugoid.cli.commands._analysis import load
     from phugoid.linear.transfer import axes_of_output
-    from phugoid.cli.common import dumps, figure_format, save_figure
+    from phugoid.cli.common import dumps, figure_format_for, save_figure
     from phugoid.errors import PhugoidError
     from phugoid.io.outputs import FIGURE_FORMATS, OutputFiles
     from phugoid.linear.feedback import close_loop, root_locus
@@ -68,6 +69,7 @@ def run(args) -> int:
     ac, cond = load(args)
     with OutputFiles(protect=[("aircraft file", ac.path or None)]) as outputs:
         tmp = outputs.add(args.plot, flag="--plot", formats=FIGURE_FORMATS) if args.plot else None
+        fmt = figure_format_for(args, args.plot, "--plot") if args.plot else None
         model = condition_model(ac, cond, axes_of_output(out), wind=False)
         rl = root_locus(model, out, inp, gains, washout_s=args.washout_s)
         if tmp is not None:
@@ -75,7 +77,7 @@ def run(args) -> int:
 
             fig = locus_plot(rl, title=f"{ac.name} {cond.name}: root locus, {inp} = v + K {out}"
                              + (f" (washout {args.washout_s:g} s)" if args.washout_s else ""))
-            save_figure(fig, tmp, fmt=figure_format(args.plot), dpi=args.dpi)
+            save_figure(fig, tmp, fmt=fmt, dpi=args.dpi)
         outputs.commit()
     if args.format == "json":
         d = rl.to_dict()

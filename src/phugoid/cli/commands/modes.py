@@ -5,8 +5,8 @@ import csv
 import io
 import sys
 
-from phugoid.cli.common import add_aircraft_args, dumps, selected_conditions
-from phugoid.units import UNIT_SYSTEMS, label
+from phugoid.cli.common import add_aircraft_args, add_units_arg, dumps, output_units, selected_conditions
+from phugoid.units import label
 
 NAME = "modes"
 HELP = "eigenvalues and named modes (short period, phugoid, dutch roll, roll, spiral)"
@@ -29,9 +29,8 @@ def add_arguments(p):
     p.add_argument("--elastic", action="store_true",
                    help="apply the aircraft's elastic/rigid derivative ratios ([controls.aeroelastic]) "
                         "to its rigid derivatives first")
-    p.add_argument("--units", choices=UNIT_SYSTEMS, default=None,
-                   help="unit system of the dutch roll's roll/slip ratio phi/v in the table: deg/(ft/s) "
-                        "(imperial) or deg/(m/s) (SI); default the aircraft file's. JSON and CSV give both")
+    add_units_arg(p, "the dutch roll's roll/slip ratio phi/v in the table: deg/(ft/s) or deg/(m/s); JSON and CSV "
+                     "give both")
 
 
 def analyse(aircraft, cond, axes="both", lon_form=None, lat_form=None, free=()):
@@ -72,15 +71,6 @@ def analyse(aircraft, cond, axes="both", lon_form=None, lat_form=None, free=()):
     return res
 
 
-def output_units(aircraft, choice=None) -> str:
-    """The unit system of the output: ``choice`` (``--units``) if given, else the aircraft file's
-    (``Aircraft.units``; SI for data that declare none)."""
-    if choice is not None:
-        return choice
-    units = getattr(aircraft, "units", None)
-    return units if units in UNIT_SYSTEMS else "SI"
-
-
 def _mode_dict(m) -> dict:
     """``Mode.to_dict()`` with the dutch roll's phi/v_e also in deg per m/s
     (``roll_slip_ratio_deg_per_mps``, beside ``roll_slip_ratio_deg_per_ftps``)."""
@@ -107,7 +97,7 @@ def run(args) -> int:
     from phugoid.io.tables import mode_table_text, roll_slip_ratio
 
     ac = load_cli_aircraft(args)
-    units = output_units(ac, getattr(args, "units", None))
+    units = output_units(args, ac)
     conds = selected_conditions(ac, args)
     if getattr(args, "elastic", False):
         from phugoid.linear.aeroelastic import elastic_aircraft

@@ -4,7 +4,7 @@ from __future__ import annotations
 import os
 import re
 
-from phugoid.cli.common import add_aircraft_args, add_dpi_arg
+from phugoid.cli.common import add_aircraft_args, add_dpi_arg, add_figure_format_arg
 
 NAME = "plot"
 HELP = "figures: s-plane pole map (poles) or mode-shape phasor diagrams (shapes)"
@@ -30,6 +30,7 @@ def add_arguments(p):
                    help="figure file (.png, .pdf, .svg); with --all, or 'shapes' of both axes, the stem of "
                         "the files (see above)")
     add_dpi_arg(p)
+    add_figure_format_arg(p)
 
 
 def suffixed(path: str, *parts: str) -> str:
@@ -75,12 +76,12 @@ def _figures(ac, cond, args, axes) -> dict:
 
 
 def run(args) -> int:
-    from phugoid.cli.common import figure_format, load_cli_aircraft, save_figure, selected_conditions
+    from phugoid.cli.common import figure_format_for, load_cli_aircraft, save_figure, selected_conditions
     from phugoid.io.outputs import FIGURE_FORMATS, OutputFiles
 
     ac = load_cli_aircraft(args)
     conds = selected_conditions(ac, args)
-    fmt = figure_format(args.out)
+    fmt = figure_format_for(args, args.out, "--out")
     with OutputFiles(protect=[("aircraft file", ac.path or None)]) as outputs:
         plan = []          # every output file is checked before the work starts
         for cond in conds:

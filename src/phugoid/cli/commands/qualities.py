@@ -44,6 +44,10 @@ def add_arguments(parser) -> None:
                              "(default) or the MIL-HDBK-1797 CAP form")
     parser.add_argument("--format", choices=("table", "json"), default="table",
                         help="output format (default: table)")
+    from phugoid.cli.common import add_units_arg
+
+    add_units_arg(parser, "no criterion has a length, force or mass in its unit (CAP 1/(g s^2), rad/s, s, -), "
+                          "so the system changes nothing here")
 
 
 def _api(name: str):
@@ -144,3 +148,5 @@ def run(args) -> int:
         print(f"{label}  condition {cond.name}")
         print(report.table())
     return 0
+
+

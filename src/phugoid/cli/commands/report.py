@@ -18,8 +18,8 @@ DESCRIPTION = (
     "--input or the file's [report] table), pole map and MIL-F-8785C verdicts, a flying-qualities "
     "summary with charts, envelope "
     "sweeps when there are several conditions, and the validity notes; on request (--sections) Bode "
-    "diagrams with margins and the MIL-STD-1797A pitch bandwidth, damper root loci and the RMS "
-    "response to turbulence. HTML embeds its figures, PNG or SVG (no network needed), and prints cleanly."
+    "diagrams with margins and the MIL-STD-1797A pitch bandwidth, damper root loci, the RMS "
+    "response to turbulence and a Monte Carlo over uncertain derivatives. HTML embeds its figures, PNG or SVG (no network needed), and prints cleanly."
 )
 
 
@@ -44,9 +44,11 @@ def add_arguments(p) -> None:
     p.add_argument("--sections", metavar="LIST",
                    help="comma-separated sections to include, in the report's order whatever the order given: "
                         "data, trim, modes, approx, transfer, responses, poles, qualities, frequency, feedback, "
-                        "gust, envelope, notes; 'default' (the default) is all but the optional frequency "
-                        "(Bode, margins, MIL-STD-1797A pitch bandwidth), feedback (pitch-rate and yaw damper "
-                        "root loci) and gust (RMS response to turbulence, gust spectra); 'all' is every one. "
+                        "gust, uncertainty, envelope, notes; 'default' (the default) is all but the optional "
+                        "frequency (Bode, margins, MIL-STD-1797A pitch bandwidth), feedback (pitch-rate and yaw "
+                        "damper root loci), gust (RMS response to turbulence, gust spectra) and uncertainty "
+                        "(Monte Carlo over the file's [uncertainty] table, or 10 %% on every derivative: "
+                        "spread of the modes, probability of each Level); 'all' is every one. "
                         "E.g. --sections default,frequency")
     p.add_argument("--maneuver", metavar="NAME[,NAME]",
                    help="elevator manoeuvres of the Boeing 747 study to fly in the time responses, b747-study-1 ... "
@@ -64,12 +66,16 @@ def add_arguments(p) -> None:
     p.add_argument("--t-end", type=float, metavar="S", help="length of the longitudinal responses [s]")
     p.add_argument("--no-envelope", action="store_true", help="leave out the envelope sweep")
     p.add_argument("--dpi", type=int, default=90, help="figure resolution [dots per inch] (default 90)")
-    p.add_argument("--figure-format", choices=("png", "svg"), default="png",
-                   help="format of the embedded figures: png (default) or svg (vector, sharp at any zoom, "
-                        "about as large)")
+    p.add_argument("--figure-format", choices=("png", "svg", "auto"), default="png",
+                   help="format of the embedded figures: png (default), svg (vector, sharp at any zoom) or auto "
+                        "(for each figure the smaller of the two; both are drawn, so it takes longer)")
     p.add_argument("--jobs", "-j", type=int, default=0, metavar="N",
                    help="worker processes making and drawing the figures (default 0: one per usable CPU, "
                         "none for fewer than 4 figures; 1: none); the report is the same whatever the number")
+    from phugoid.cli.common import add_units_arg
+
+    add_units_arg(p, "every number of the report: trim data, transfer-function gains, time-history figures, "
+                     "envelope altitudes")
     add_jsbsim_args(p)
 
 
@@ -90,7 +96,7 @@ def _optional_figures(args, n_conditions):
     """Figures the optional sections add (an estimate from the words of --sections, to size the pool;
     the names are checked later, in their turn)."""
     words = {w.strip().lower() for w in (args.sections or "").split(",")}
-    per = {"frequency": 3, "feedback": 2, "gust": 1}
+    per = {"frequency": 3, "feedback": 2, "gust": 1, "uncertainty": 1}
     return n_conditions * sum(n for k, n in per.items() if k in words or "all" in words)
 
 
@@ -106,7 +112,7 @@ def run(args) -> int:
                                                               + _optional_figures(args, len(planned)))
     # the figure workers start now: they import matplotlib while the report's modules load
     with FigurePool(jobs, format=args.figure_format) as pool:
-        from phugoid.cli.common import selected_conditions
+        from phugoid.cli.common import output_units, selected_conditions
         from phugoid.envelope.progress import StderrProgress
         from phugoid.qualities import normalize_category, normalize_class
         from phugoid.report import build_report, check_output_path
@@ -131,7 +137,7 @@ def run(args) -> int:
                            category=args.category, envelope=not args.no_envelope, dpi=args.dpi,
                            cap_form=args.cap_form, progress=StderrProgress("envelope sweep"),
                            figure_format=args.figure_format, pool=pool, sections=sections,
-                           inputs=inputs)
+                           inputs=inputs, units=output_units(args, ac))
     from phugoid.report import write_report
 
     path = write_report(doc, args.out, format=fmt, protect=protect)

@@ -8,12 +8,13 @@ HELP = "Routh-Hurwitz stability test of the characteristic equation (array, sign
 
 
 def add_arguments(p):
-    add_common(p)
+    add_common(p, units="Gehlot et al. (2019)'s A..E (the monic equation times V - Z_alphadot [m/s or ft/s])")
 
 
 def run(args) -> int:
     from phugoid.linear.transfer import condition_characteristic_equation
-    from phugoid.cli.common import dumps
+    from phugoid.cli.common import dumps, output_units
+    from phugoid.io.tables import display_unit
 
     ac, cond = load(args)
     ce = condition_characteristic_equation(ac, cond, check_axes(args.axes))
@@ -25,8 +26,9 @@ def run(args) -> int:
     print(f"{ac.name} / {cond.name}: {args.axes} characteristic equation (monic)")
     print("  " + " ".join(f"{c:+.6g} s^{n - k}" if n - k else f"{c:+.6g}" for k, c in enumerate(res.coefficients)))
     if ce.cramer_quartic is not None:
-        print("  Gehlot et al. (2019) form (times A1 = V - Z_alphadot): "
-              + ", ".join(f"{k} = {v:.6g}" for k, v in zip("ABCDE", ce.cramer_quartic)))
+        unit, f = display_unit("m/s", output_units(args, ac))
+        print(f"  Gehlot et al. (2019) form (times A1 = V - Z_alphadot [{unit}]): "
+              + ", ".join(f"{k} = {v * f:.6g}" for k, v in zip("ABCDE", ce.cramer_quartic)))
     print("Routh array:")
     for k, row in enumerate(res.array):
         print(f"  s^{n - k:<2} " + "  ".join(f"{x:12.6g}" for x in row))

@@ -5,14 +5,15 @@ import math
 import sys
 from pathlib import Path
 
-from phugoid.cli.common import add_aircraft_args, add_dpi_arg, figure_format, finite_float, save_figure
+from phugoid.cli.common import (add_aircraft_args, add_dpi_arg, add_figure_format_arg, add_units_arg, figure_format_for,
+                                finite_float, output_units, save_figure)
 
 NAME = "simulate"
 HELP = "time response to an input (doublet, step, Gehlot et al. (2019) manoeuvre, CSV file, wind) or initial condition"
 DESCRIPTION = (
     "Simulate the linear model of an aircraft at a flight condition (exact zero-order hold) and write "
     "the time history as CSV (--out) and/or a figure (--plot). Angles on the command line and in the "
-    "output are in degrees; speeds and lengths follow --units.")
+    "output are in degrees; speeds and lengths follow --units (default: the aircraft file's unit system).")
 
 SHAPES = ("step", "pulse", "impulse", "doublet", "3211", "chirp", "ramp")
 _LATERAL = {"aileron", "rudder", "beta_wind", "v_wind"}
@@ -56,13 +57,15 @@ def add_arguments(p):
     sim.add_argument("--dt", type=finite_float, default=None, metavar="S", help="time step [s] (default 0.025)")
     sim.add_argument("--nz-x", type=finite_float, default=None, metavar="X",
                      help="also give n_z at X ahead of the c.g. (m or ft per --units)")
-    sim.add_argument("--units", choices=("SI", "imperial"), default="SI", help="speeds and lengths in the output")
+    add_units_arg(sim, "speeds and lengths of the CSV, the figure, the summary and of --x0, --amplitude "
+                       "and --nz-x (angles are in degrees whatever the system)")
     sim.add_argument("--out", metavar="FILE",
                      help="write the time history as CSV ('-' for standard output); an existing file of that "
                           "name is replaced once every output is ready, a link is followed, input files are never "
                           "overwritten")
     sim.add_argument("--plot", metavar="FILE", help="save a time-history figure (.png, .pdf, .svg)")
     add_dpi_arg(sim)
+    add_figure_format_arg(sim)
     sim.add_argument("--nonlinear", action="store_true",
                      help="simulate the nonlinear equations of motion (trimmed at the condition) instead of the linear model")
     sim.add_argument("--method", default="RK45", choices=("RK45", "DOP853", "LSODA", "BDF", "Radau", "RK23", "RK4"),
@@ -268,11 +271,13 @@ def run(args) -> int:
     if wants_flightgear(args):
         check_flightgear_args(args)
     ac = load_cli_aircraft(args)
+    args.units = output_units(args, ac)     # the file's system unless --units says otherwise
     protect = [("aircraft file", ac.path or None), ("input CSV file", args.input_csv)]
     with OutputFiles(protect=protect) as outputs:
         # every output is checked (and its temporary file made) before any work is done
         csv_tmp = outputs.add(args.out, flag="--out") if args.out and args.out != "-" else None
         plot_tmp = outputs.add(args.plot, flag="--plot", formats=FIGURE_FORMATS) if args.plot else None
+        plot_fmt = figure_format_for(args, args.plot, "--plot") if args.plot else None
         cond = ac.condition(args.condition)
         axes = args.axes or ("lateral" if (args.control in _LATERAL) else "longitudinal")
         if args.maneuver is not None and axes == "lateral":
@@ -305,14 +310,11 @@ def run(args) -> int:
             raise ModelError(f"the response of {bad[0]} overflows (not finite); the input or initial "
                              f"condition is too large for the model (nothing written)")
         if plot_tmp is not None:
-            if axes == "lateral":
-                variables = ["beta", "p", "r", "phi"] + [c for c in (control,) if c]
-            else:
-                variables = None if control in (None, "elevator") else ["alpha", "u", "theta", control]
-            if variables is not None:
-                variables = [v for v in variables if v in th]
-            fig = th.plot(variables=variables, units=args.units, ncols=2 if axes != "lateral" else 3)
-            save_figure(fig, plot_tmp, fmt=figure_format(args.plot), dpi=args.dpi)
+            # every state and output under the inputs that move, titled "AIRCRAFT, condition COND: INPUT"
+            what = label.removeprefix(f"{ac.name} {cond.name}").removeprefix(", ") or "response"
+            fig = th.plot(units=args.units, title=f"{ac.name}, condition {cond.name}: {what}"
+                          + (f" (nonlinear, {args.method})" if args.nonlinear else ""))
+            save_figure(fig, plot_tmp, fmt=plot_fmt, dpi=args.dpi)
         if csv_tmp is not None:
             try:
                 th.to_csv(csv_tmp, units=args.units)

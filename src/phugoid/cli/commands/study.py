@@ -3,7 +3,7 @@ or against an AVL geometry parameter with AVL re-run per point (``--vary avl:NAM
 from __future__ import annotations
 
 from phugoid.cli.commands._analysis import add_common, check_axes, load
-from phugoid.cli.common import add_dpi_arg
+from phugoid.cli.common import add_dpi_arg, add_figure_format_arg
 
 NAME = "study"
 HELP = "parameter study: modes against one or two varied inputs"
@@ -18,7 +18,8 @@ DESCRIPTION = (HELP + ". Parameters (units): airspeed [m/s], airspeed_kt [kt], a
 
 
 def add_arguments(p):
-    add_common(p, theta1=False, form="derivatives")   # a study varies derivative data
+    add_common(p, theta1=False, form="derivatives",   # a study varies derivative data
+               units="V and qbar in the tables (each varied parameter keeps its own unit)")
     p.add_argument("--vary", required=True, metavar="NAME=RANGE",
                    help="e.g. airspeed=100:300:20, or avl:xcg=0.1:0.3:0.05 for an AVL geometry")
     p.add_argument("--vary2", metavar="NAME=RANGE", help="a second parameter (grid of every combination)")
@@ -26,6 +27,7 @@ def add_arguments(p):
                    help="held when the altitude varies (default qbar)")
     p.add_argument("--plot", metavar="FILE", help="save the eigenvalue loci (.png, .pdf, .svg; one --vary only)")
     add_dpi_arg(p)
+    add_figure_format_arg(p)
 
 
 def _avl_study(args, v1, v2):
@@ -53,7 +55,7 @@ def _avl_study(args, v1, v2):
 
 
 def run(args) -> int:
-    from phugoid.cli.common import dumps, figure_format, save_figure
+    from phugoid.cli.common import dumps, figure_format_for, file_units, output_units, save_figure
     from phugoid.envelope.avl_study import is_avl_parameter
     from phugoid.envelope.study import parameter_study, parse_range
     from phugoid.errors import PhugoidError
@@ -64,21 +66,24 @@ def run(args) -> int:
     if is_avl_parameter(v1[0]):
         name, protect, study = _avl_study(args, v1, v2)
         cond_name = "avl"
+        units = args.units or file_units(None, args.aircraft)
     else:
         if v2 is not None and is_avl_parameter(v2[0]):
             raise PhugoidError(f"--vary2 {v2[0]}: an AVL parameter goes in --vary (and --vary2 may be a second one)")
         ac, cond = load(args)
         name, cond_name, protect = ac.name, cond.name, [("aircraft file", ac.path or None)]
+        units = output_units(args, ac)
 
         def study():
             return parameter_study(ac, cond, vary=v1, vary2=v2, axes=check_axes(args.axes), hold=args.hold)
     with OutputFiles(protect=protect) as outputs:
         tmp = outputs.add(args.plot, flag="--plot", formats=FIGURE_FORMATS) if args.plot else None
+        fmt = figure_format_for(args, args.plot, "--plot") if args.plot else None
         res = study()
         if tmp is not None:
             from phugoid.plotting.loci import loci_plot
 
-            save_figure(loci_plot(res), tmp, fmt=figure_format(args.plot), dpi=args.dpi)
+            save_figure(loci_plot(res), tmp, fmt=fmt, dpi=args.dpi)
         outputs.commit()
     if res.left_out:
         import warnings
@@ -92,7 +97,7 @@ def run(args) -> int:
         d.update(res.to_dict())
         print(dumps(d))
     else:
-        print(res.to_text())
+        print(res.to_text(units=units))
         if args.plot:
             print(f"wrote {args.plot}")
     return 0

@@ -6,11 +6,13 @@ from phugoid.cli.commands._analysis import add_common, check_axes, load
 NAME = "tf"
 HELP = "transfer functions output/input: numerator, denominator, zeros, poles, gain, DC gain"
 DESCRIPTION = (HELP + ". Outputs: u, V, alpha, w, q, theta, gamma, n_z (longitudinal); beta, v, p, r, phi "
-               "(lateral). Inputs: the model's controls and wind_V, wind_alpha, wind_beta. SI units.")
+               "(lateral). Inputs: the model's controls and wind_V, wind_alpha, wind_beta. Speeds in the --units "
+               "system (default the aircraft file's), angles in radians.")
 
 
 def add_arguments(p):
-    add_common(p)
+    add_common(p, units="the numerators and gains of transfer functions with a speed output or input "
+                        "(u, V, w, v: (ft/s)/(rad) or (m/s)/(rad)) and the quartic A..E")
     p.add_argument("--output", "-y", default="all", help="output name, or 'all' (default)")
     p.add_argument("--input", "-u", default="all", help="input name, or 'all' (default)")
     p.add_argument("--cramer", action="store_true",
@@ -23,7 +25,8 @@ def run(args) -> int:
     from phugoid.linear.transfer import (LAT_OUTPUTS, LON_OUTPUTS, condition_characteristic_equation, condition_model,
                              cramer_transfer_functions, output_names, transfer_function)
     from phugoid.errors import ModelError
-    from phugoid.cli.common import dumps
+    from phugoid.cli.common import dumps, output_units
+    from phugoid.io.tables import transfer_function_in_units
 
     ac, cond = load(args)
     axes = check_axes(args.axes)
@@ -38,18 +41,20 @@ def run(args) -> int:
     model = condition_model(ac, cond, axes)
     outputs = output_names(model) if args.output == "all" else (args.output,)
     inputs = model.inputs if args.input == "all" else (args.input,)
-    tfs = [transfer_function(model, output=o, input=i) for i in inputs for o in outputs]
+    units = output_units(args, ac)
+    tfs = [transfer_function_in_units(transfer_function(model, output=o, input=i), units)
+           for i in inputs for o in outputs]
     if args.format == "json":
         docs = [t.to_dict() for t in tfs]
         print(dumps(docs[0] if len(docs) == 1 else docs))
         return 0
     ce = condition_characteristic_equation(ac, cond, axes)
-    head = f"{ac.name} / {cond.name}: {axes} transfer functions ({model.form} model, SI units, s in 1/s)"
+    head = f"{ac.name} / {cond.name}: {axes} transfer functions ({model.form} model, {units} units, s in 1/s)"
     print(head)
     print("=" * len(head))
     print("D(s) = " + poly_text(ce.coefficients) + "  (monic)")
     if ce.cramer_quartic is not None:
-        print("Gehlot et al. (2019) quartic A..E = " + ", ".join(f"{v:.6g}" for v in ce.cramer_quartic) + "  (A = V - Z_alphadot [m/s])")
+        print("Gehlot et al. (2019) quartic A..E = " + quartic_text(ce.cramer_quartic, units))
     for t in tfs:
         print()
         print(f"{t.output}/{t.input}  [{t.units['gain']}]")
@@ -69,6 +74,14 @@ def run(args) -> int:
             for k in ("den", "u", "alpha", "theta"):
                 print(f"  {k:<6} " + " ".join(f"{x:+.6g}" for x in c[k]))
     return 0
+
+
+def quartic_text(quartic, units) -> str:
+    """Gehlot et al. (2019)'s A..E, the monic quartic times A1 = V - Z_alphadot [m/s or ft/s per ``units``]."""
+    from phugoid.io.tables import display_unit
+
+    unit, f = display_unit("m/s", units)
+    return ", ".join(f"{v * f:.6g}" for v in quartic) + f"  (A = V - Z_alphadot [{unit}])"
 
 
 def poly_text(coefficients) -> str:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from phugoid.cli.common import add_aircraft_args, dumps, finite_float
+from phugoid.cli.common import add_aircraft_args, add_units_arg, dumps, finite_float, output_units
 
 NAME = "trim"
 HELP = "trim the nonlinear model: level flight, climb/descent at --gamma-deg, coordinated turn"
@@ -36,7 +36,7 @@ def add_model_args(p):
                    help="true airspeed in --units (m/s or ft/s; default the condition's)")
     p.add_argument("--altitude", type=finite_float, default=None, metavar="H",
                    help="altitude in --units (m or ft; default the condition's)")
-    p.add_argument("--units", choices=("SI", "imperial"), default="SI", help="units of --speed, --altitude")
+    add_units_arg(p, "--speed [m/s or ft/s], --altitude [m or ft] and the speed, altitude and thrust printed")
     p.add_argument("--reference", choices=("condition", "zero"), default="condition",
                    help="expansion point of the coefficient build-up (default: the file condition)")
     p.add_argument("--max-throttle", type=finite_float, default=1.0, metavar="T",
@@ -59,6 +59,7 @@ def trim_from_args(args):
     ac = load_aircraft(args.aircraft)
     cond = ac.condition(args.condition)
     model = nonlinear_model(ac, cond, reference=args.reference)
+    args.units = output_units(args, ac)     # the file's system unless --units says otherwise
     f = FT if args.units == "imperial" else 1.0
     V = model.V_ref if args.speed is None else args.speed * f
     h = model.h_ref if args.altitude is None else args.altitude * f
@@ -75,20 +76,42 @@ def trim_from_args(args):
                                          "--max-throttle-strict"), residual=exc.residual, point=exc.point) from None
 
 
+def json_doc(pt, units) -> dict:
+    """``pt.to_dict()`` (SI keys, named with their unit) with ``units`` and, for imperial output, the
+    speed, altitude and thrust also in ft/s, ft and lbf (``V_ftps``, ``h_ft``, ``thrust_lbf``)."""
+    from phugoid.units import FT, LBF
+
+    d = {"units": units, **pt.to_dict()}
+    if units == "imperial":
+        out = {}
+        for k, v in d.items():
+            out[k] = v
+            extra = {"V_mps": ("V_ftps", FT), "h_m": ("h_ft", FT), "thrust_N": ("thrust_lbf", LBF)}.get(k)
+            if extra is not None and isinstance(v, float):
+                out[extra[0]] = v / extra[1]
+        d = out
+    return d
+
+
 def add_arguments(p):
     add_model_args(p)
     p.add_argument("--format", choices=("table", "json"), default="table")
 
 
 def run(args) -> int:
+    from phugoid.units import FT, LBF
+
     pt = trim_from_args(args)
     if args.format == "json":
-        print(dumps(pt.to_dict()))
+        print(dumps(json_doc(pt, args.units)))
         return 0
     d = pt.to_dict()
     print(f"{pt.model.name}: {pt.description} trim, " + ("converged" if pt.converged else "not converged")
           + f" in {pt.iterations} residual evaluations")
-    rows = [("V", f"{pt.V:.6g}", "m/s"), ("h", f"{pt.h:.6g}", "m"), ("gamma", f"{d['gamma_deg']:.6g}", "deg"),
+    imp = args.units == "imperial"
+    f, ftxt = (FT, "ft") if imp else (1.0, "m")
+    rows = [("V", f"{pt.V / f:.6g}", f"{ftxt}/s"), ("h", f"{pt.h / f:.6g}", ftxt),
+            ("gamma", f"{d['gamma_deg']:.6g}", "deg"),
             ("alpha", f"{d['alpha_deg']:.6g}", "deg"), ("theta", f"{d['theta_deg']:.6g}", "deg")]
     if pt.kind == "turn":
         rows += [("turn rate", f"{d['turn_rate_degps']:.6g}", "deg/s"), ("phi", f"{d['phi_deg']:.6g}", "deg"),
@@ -99,7 +122,8 @@ def run(args) -> int:
         if n == "throttle" and pt.over_max_throttle:
             unit += f"  above --max-throttle {pt.max_throttle:g}"
         rows.append((n, f"{v:.6g}", unit))
-    rows += [("thrust", f"{pt.thrust:.6g}", "N"), ("n_z", f"{pt.n_z:.6g}", "-")]
+    rows += [("thrust", f"{pt.thrust / (LBF if imp else 1.0):.6g}", "lbf" if imp else "N"),
+             ("n_z", f"{pt.n_z:.6g}", "-")]
     w = max(len(r[0]) for r in rows)
     for n, v, u in rows:
         print(f"  {n:<{w}}  {v:>12}  {u}")
