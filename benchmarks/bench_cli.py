@@ -6,7 +6,7 @@
 
 each run 5 times, interleaved (one of each in turn), medians; then
 ``phugoid report boeing747 --all`` (HTML report with its 23 figures, to a temporary folder) with
-PNG figures (the default) and with ``--figure-format svg``, 3 times each, interleaved, medians
+SVG figures (the default) and with ``--figure-format png`` (150 dpi), 3 times each, interleaved, medians
 (after one untimed run of each).  The report makes and draws its figures in worker processes,
 one per usable CPU (``--jobs`` default); the number of CPUs is printed.
 The ``phugoid`` entry point next to this interpreter is used (the installed console script),
@@ -15,7 +15,7 @@ must hold its 23 figures in the format asked for (checked on every run).
 
 Last line (times over the floor, the median wall times in seconds):
 
-    cli: help_over_floor=<x>x modes_over_floor=<x>x modes_s=<s> report_s=<s> report_svg_s=<s>
+    cli: help_over_floor=<x>x modes_over_floor=<x>x modes_s=<s> report_s=<s> report_png_s=<s>
 
 Run: OPENBLAS_NUM_THREADS=1 python benchmarks/bench_cli.py   (about 25-35 s: most of it the reports)
 """
@@ -99,7 +99,7 @@ def main():
         shown = " ".join(["python" if x == sys.executable else x for x in c]).replace(ph[0], "phugoid")
         print(f"{shown:45s} {med[k] * 1e3:8.1f} ms   (median of {REPEATS}, interleaved; "
               f"min {min(samples[k]) * 1e3:.1f}, max {max(samples[k]) * 1e3:.1f})")
-    reports = {"report": ([], "image/png", []), "report_svg": (["--figure-format", "svg"], "image/svg+xml", [])}
+    reports = {"report": ([], "image/svg+xml", []), "report_png": (["--figure-format", "png"], "image/png", [])}
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "report.html")
         sizes = {}
@@ -118,7 +118,7 @@ def main():
         print(f"{label:45s} {rep[key]:8.2f} s    (median of {REPORT_REPEATS}, interleaved; min {min(times):.2f}, "
               f"max {max(times):.2f}; report {sizes[key] / 1e6:.2f} MB)")
     print(f"cli: help_over_floor={med['help'] / med['floor']:.1f}x modes_over_floor={med['modes'] / med['floor']:.1f}x "
-          f"modes_s={med['modes']:.3f} report_s={rep['report']:.2f} report_svg_s={rep['report_svg']:.2f}")
+          f"modes_s={med['modes']:.3f} report_s={rep['report']:.2f} report_png_s={rep['report_png']:.2f}")
 
 
 if __name__ == "__main__":

@@ -36,7 +36,7 @@ def xv5a_html(tmp_path_factory):
     from phugoid.cli.main import main
 
     out = tmp_path_factory.mktemp("report") / "xv5a.html"
-    assert main(["report", "xv5a", "--all", "--out", str(out), "--dpi", "60"]) == 0
+    assert main(["report", "xv5a", "--all", "--out", str(out), "--dpi", "60", "--figure-format", "png"]) == 0
     return out
 
 
@@ -46,7 +46,7 @@ def test_cli_report_content(xv5a_html, capsys):
     ids = _ids(html)
     for key in KEY_TABLES_XV5A:
         assert key in ids, key
-    # self-contained: images inline, nothing fetched from anywhere
+    # self-contained: images inline, nothing fetched from anywhere (PNG asked for; SVG is the default)
     assert html.count('<img src="data:image/png;base64,') >= 10
     assert not re.search(r'(src|href)="(https?:)?//', html)
     assert "<link" not in html and "<script" not in html
@@ -219,3 +219,14 @@ def test_html_is_autoescaped():
     assert 'id="a"b"' not in page and ('id="a&#34;b"' in page or 'id="a&quot;b"' in page)
     md = render(doc, format="markdown")
     assert "<b>bold</b>" in md                                   # Markdown is text: not escaped
+
+
+def test_cli_report_embeds_svg_by_default(tmp_path):
+    """The command's default figures are SVG (vector), embedded inline: no PNG, nothing fetched."""
+    from phugoid.cli.main import main
+
+    out = tmp_path / "b.html"
+    assert main(["report", "bizjet", "--all", "--no-envelope", "--out", str(out)]) == 0
+    html = out.read_text(encoding="utf-8")
+    assert html.count('src="data:image/svg+xml;base64,') >= 2 and "data:image/png" not in html
+    assert not re.search(r'(src|href)="(https?:)?//', html)

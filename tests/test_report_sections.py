@@ -79,7 +79,7 @@ def new_sections_html(tmp_path_factory):
 
     out = tmp_path_factory.mktemp("sections") / "r.html"
     assert main(["report", "boeing747", "-c", "cruise_low", "--sections", "frequency,feedback,gust",
-                 "--out", str(out), "--dpi", "40", "--jobs", "2"]) == 0
+                 "--out", str(out), "--dpi", "40", "--jobs", "2", "--figure-format", "png"]) == 0
     return out.read_text(encoding="utf-8")
 
 

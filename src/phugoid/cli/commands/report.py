@@ -65,10 +65,11 @@ def add_arguments(p) -> None:
                    help="half-width of a doublet, width of a pulse, unit of a 3211 [s]")
     p.add_argument("--t-end", type=float, metavar="S", help="length of the longitudinal responses [s]")
     p.add_argument("--no-envelope", action="store_true", help="leave out the envelope sweep")
-    p.add_argument("--dpi", type=int, default=90, help="figure resolution [dots per inch] (default 90)")
-    p.add_argument("--figure-format", choices=("png", "svg", "auto"), default="png",
-                   help="format of the embedded figures: png (default), svg (vector, sharp at any zoom) or auto "
-                        "(for each figure the smaller of the two; both are drawn, so it takes longer)")
+    p.add_argument("--dpi", type=int, default=150, help="resolution of PNG figures [dots per inch] (default 150)")
+    p.add_argument("--figure-format", choices=("png", "svg", "auto"), default="svg",
+                   help="format of the embedded figures: svg (the default: vector, sharp at any zoom, and smaller "
+                        "than 150-dpi PNGs: 2.6 against 4.1 MB for the 747 --all report), png, or auto (for each "
+                        "figure the smaller of the two; both are drawn, so it takes longer)")
     p.add_argument("--jobs", "-j", type=int, default=0, metavar="N",
                    help="worker processes making and drawing the figures (default 0: one per usable CPU, "
                         "none for fewer than 4 figures; 1: none); the report is the same whatever the number")
