@@ -12,7 +12,8 @@ return the state history; both discretise with the exact zero-order hold
 * scipy: ``scipy.signal.lsim((A, B, I, 0), de, t, interp=False)``.
 
 Each phugoid variant is timed against lsim in its own interleaved series (medians of the
-same number of repetitions).  Two more calls are timed and printed, not in a ratio:
+same number of samples, each the mean of the same number of consecutive calls on both sides,
+NUMBER; the single call right after lsim's, colder, is printed beside).  Two more calls are timed and printed, not in a ratio:
 phugoid's default derived outputs (gamma, n_z, h: one more integrated state), and an
 input that changes at every sample (random), which the compiled kernel steps sample by
 sample instead of filling the doublet's long constant stretches by doubling.  Results
@@ -45,6 +46,10 @@ t_sp = time.perf_counter()
 from _timing import fmt, interleaved, machine, timed_once  # noqa: E402
 
 REPEATS = 15
+#: Calls per sample, the same on both sides (a sample is their mean): repeated responses (a
+#: parameter scan, a Monte Carlo of responses) run warm; one call right after a 40-ms lsim mostly
+#: refills the caches, so the single cold call is printed beside the auto ratio.
+NUMBER = 3
 TOL = 1e-9
 
 
@@ -107,19 +112,22 @@ def main():
     _, _, x_dense = theirs(dense)
     check("simulate_linear auto, dense input vs lsim", ours("auto", dense)(), np.asarray(x_dense).reshape(t.size, n))
 
-    def versus(label, fn, lsim_fn=theirs):
-        med = interleaved({"ours": fn, "lsim": lsim_fn}, REPEATS)
+    def versus(label, fn, lsim_fn=theirs, number=NUMBER):
+        med = interleaved({"ours": fn, "lsim": lsim_fn}, REPEATS, number=number)
         print(f"{label}: {fmt(med['ours'])}; scipy.signal.lsim: {fmt(med['lsim'])}   "
-              f"[medians of {REPEATS} interleaved]")
+              f"[medians of {REPEATS} interleaved samples of {number} calls]")
         return med["lsim"] / med["ours"]
 
     ratio_auto = versus(f"simulate_linear(outputs=(), backend='auto' -> {th.backend})", ours("auto"))
+    r_cold = versus("simulate_linear(outputs=(), auto), one call a sample, right after lsim's [not in a ratio]",
+                    ours("auto"), number=1)
     ratio_np = versus("simulate_linear(outputs=(), backend='numpy')", ours("numpy"))
     ratio_nb = versus("simulate_linear(outputs=(), backend='numba')", ours("numba")) if th_nb else float("nan")
     r_def = versus("simulate_linear default outputs (gamma, n_z, h), auto [not in a ratio]", ours_default)
     r_dense = versus("simulate_linear(outputs=(), auto), random input changing at every sample [not in a ratio]",
                      ours("auto", dense), lambda: theirs(dense))
-    print(f"(ratios not in the last line: default outputs {r_def:.1f}x, random input {r_dense:.1f}x)")
+    print(f"(ratios not in the last line: one cold call {r_cold:.1f}x, default outputs {r_def:.1f}x, "
+          f"random input {r_dense:.1f}x)")
     print(f"linear_sim: vs_lsim={ratio_auto:.1f}x numpy_vs_lsim={ratio_np:.1f}x numba_vs_lsim={ratio_nb:.1f}x")
 
 
