@@ -4,11 +4,13 @@ The kernel is the algorithm of phugoid.core.modal.poly written for one matrix, s
 must equal LAPACK's (numpy.linalg.eigvals) to the same tolerance the poly path is held to
 (1e-13 of the largest root, tests/test_speed_sweep.py) and its mode codes must equal the poly
 path's, root for root.  The development install builds it (a C compiler is on every machine the
-project supports, CI included), so a missing build is a failure here, not a skip.
+project supports, CI included), so a missing build is a failure here where a compiler is present;
+without one (or with PHUGOID_NO_COMPILED set) the tests of the kernel itself are skipped.
 """
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 
@@ -20,6 +22,7 @@ from phugoid.core.modal import compiled, fused
 from phugoid.core.modal.naming import APERIODIC
 
 TOL = 1e-13
+needs_kernel = pytest.mark.skipif(not compiled.available(), reason="the C kernel is not built (see test_kernel_is_built)")
 
 
 def _sorted(lam, codes):
@@ -41,10 +44,15 @@ def _check(A, V, axis, tol=TOL):
 
 
 def test_kernel_is_built():
-    assert compiled.available(), ("the C kernel phugoid.core.modal._cmodes is not built: reinstall with "
-                                  "`pip install -e .` where a C compiler is present")
+    if os.environ.get("PHUGOID_NO_COMPILED", "") not in ("", "0"):
+        pytest.skip("PHUGOID_NO_COMPILED is set: the numpy paths are under test")
+    if not compiled.available() and not any(shutil.which(cc) for cc in ("cc", "gcc", "clang")):
+        pytest.skip("no C compiler on this machine: the kernel could not be built (the numpy paths run)")
+    assert compiled.available(), ("the C kernel phugoid.core.modal._cmodes is not built although a C compiler "
+                                  "is present: reinstall with `pip install -e .`")
 
 
+@needs_kernel
 @pytest.mark.parametrize("axis", ["longitudinal", "lateral"])
 def test_xv5a_grid_against_lapack_and_poly(axis):
     res = phugoid.sweep("xv5a", mach=np.linspace(0.3, 0.9, 30), altitude=np.linspace(0.0, 12000.0, 20),
@@ -54,6 +62,7 @@ def test_xv5a_grid_against_lapack_and_poly(axis):
     _check(A, V, axis)
 
 
+@needs_kernel
 @pytest.mark.parametrize("axis", ["longitudinal", "lateral"])
 def test_b747_grid_against_lapack_and_poly(axis):
     res = phugoid.sweep("boeing747", mach=np.linspace(0.2, 0.9, 25), altitude=np.linspace(0.0, 12000.0, 20),
@@ -61,6 +70,7 @@ def test_b747_grid_against_lapack_and_poly(axis):
     _check(np.ascontiguousarray(res.A[axis].reshape(-1, 4, 4)), np.ascontiguousarray(res.V.reshape(-1)), axis)
 
 
+@needs_kernel
 @pytest.mark.parametrize("axis", ["longitudinal", "lateral"])
 def test_random_matrices(axis):
     rng = np.random.default_rng(7)
@@ -70,6 +80,7 @@ def test_random_matrices(axis):
     assert 0.9 < ok.mean() < 1.0, "most random matrices by the kernel, a few (clustered roots) by LAPACK"
 
 
+@needs_kernel
 def test_random_longitudinal_layout_one_pair():
     """Matrices with theta_dot = q (the longitudinal layout) and one complex pair: the kernel's 2 x 2 solve
     for |u| : |w| of the pair's eigenvector names the pair as the adjugate route of the poly path does."""
@@ -82,6 +93,7 @@ def test_random_longitudinal_layout_one_pair():
     _check(np.ascontiguousarray(A[one_pair]), np.full(int(one_pair.sum()), 60.0), "longitudinal", tol=1e-12)
 
 
+@needs_kernel
 def test_repeated_defective_and_non_finite_matrices():
     A = np.array([np.diag([-1.0, -1.0, -2.0, -2.0]),
                   [[-1.0, 1.0, 0.0, 0.0], [0.0, -1.0, 0.0, 0.0], [0.0, 0.0, -3.0, 0.0], [0.0, 0.0, 0.0, -4.0]],
