@@ -186,11 +186,14 @@ def parse_aircraft(raw: dict, *, source: str = "<data>") -> Aircraft:
         cat = _text(cat, source=source, condition=None, key="category", choices=("A", "B", "C"))
     controls = parse_controls(raw["controls"], system=system, source=source) if "controls" in raw else None
     report = parse_report_table(raw["report"], source=source) if "report" in raw else {}
+    extra = {"report": report} if report else {}
+    if "uncertainty" in raw:        # kept as written; phugoid.io.uncertainty_toml reads it when asked
+        extra["uncertainty"] = raw["uncertainty"]
     return Aircraft(name=name, geometry=geometry, conditions=tuple(conditions),
                     title=str(raw.get("title", "")), source=str(raw["source"]),
                     notes=str(raw.get("notes", "")), units=system, path=source,
                     aircraft_class=cls, category=cat, atmosphere=atmos, controls=controls,
-                    extra={"report": report} if report else {})
+                    extra=extra)
 
 
 def _parse_condition(cname, craw, geometry, system, atmos, source) -> FlightCondition:

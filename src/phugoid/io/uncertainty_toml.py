@@ -285,16 +285,14 @@ def read_uncertainty(path, *, units: str = "SI") -> UncertaintySpec:
 def aircraft_uncertainty(aircraft) -> UncertaintySpec | None:
     """The ``[uncertainty]`` table of an aircraft's own file, or None when it has none.
 
-    The aircraft loader accepts and skips the table; it is read here from ``aircraft.path``
-    (the built-in files included) when that is a TOML file.
+    The aircraft loader keeps the table as written in ``Aircraft.extra["uncertainty"]``
+    (:func:`phugoid.io.aircraft_toml.parse_aircraft`); it is checked here, when asked for, in
+    the file's unit system.
     """
-    path = getattr(aircraft, "path", "") or ""
-    if not path.endswith(".toml") or not Path(path).is_file():
+    table = (getattr(aircraft, "extra", None) or {}).get("uncertainty")
+    if table is None:
         return None
-    raw = _read(path)
-    if "uncertainty" not in raw:
-        return None
-    return parse_uncertainty(raw["uncertainty"], source=path, units=raw.get("units", aircraft.units))
+    return parse_uncertainty(table, source=aircraft.path or aircraft.name, units=aircraft.units)
 
 
 def default_spec(sigma_pct: float, *, source: str = "--sigma-pct") -> UncertaintySpec:
