@@ -18,7 +18,7 @@ from phugoid.envelope.uncertainty_sobol import first_order_indices
 from phugoid.errors import DataError, ModelError
 from phugoid.io.tables import render
 
-__all__ = ["UncertaintyResult", "QUANTITIES", "QUANTITY_UNITS", "DRIVER_QUANTITY", "mode_quantity"]
+__all__ = ["UncertaintyResult", "QUANTITIES", "QUANTITY_UNITS", "DRIVER_QUANTITY", "mode_quantity", "format_value"]
 
 #: quantities reported per mode
 QUANTITIES = {"short_period": ("wn", "zeta", "t2"), "phugoid": ("wn", "zeta", "t2"),
@@ -181,7 +181,7 @@ class UncertaintyResult:
         head = (f"{self.aircraft}/{self.condition}: Monte Carlo, {self.samples} samples"
                 f"{'' if self.seed is None else f', seed {self.seed}'}, {len(self.names)} uncertain parameters "
                 f"({self.source})")
-        rows = [[m, q, _g(mean), _g(std), _g(q05), _g(q50), _g(q95), u] + ([f"{fr:.3f}"] if fr < 1 else ["1"])
+        rows = [[m, q, *map(format_value, (mean, std, q05, q50, q95)), u] + ([f"{fr:.3f}"] if fr < 1 else ["1"])
                 for m, q, mean, std, q05, q50, q95, u, fr in self.stats_rows()]
         out = [render(["mode", "quantity", "mean", "std", "q05", "q50", "q95", "unit", "present"], rows, title=head)]
         prob = self.probability_rows()
@@ -264,9 +264,11 @@ class UncertaintyResult:
         np.savetxt(path, M, delimiter=",", header=",".join(names), comments="", fmt="%.10g")
 
 
-def _g(x) -> str:
+def format_value(x, infinity: str = "inf") -> str:
+    """A statistic as the tables print it: 4 significant digits, ``-`` for none or nan, +-``infinity``."""
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "-"
     if math.isinf(x):
-        return "inf" if x > 0 else "-inf"
+        return infinity if x > 0 else "-" + infinity
     return f"{x:.4g}"
+

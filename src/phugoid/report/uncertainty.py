@@ -12,10 +12,10 @@ gives the method.
 """
 from __future__ import annotations
 
-import math
 from functools import partial
 
 from phugoid.envelope.uncertainty import monte_carlo
+from phugoid.envelope.uncertainty_result import format_value
 from phugoid.errors import PhugoidError
 from phugoid.io.uncertainty_toml import aircraft_uncertainty
 from phugoid.report.context import ReportContext
@@ -28,12 +28,7 @@ SEED = 0
 DEFAULT_SIGMA_PCT = 10.0
 
 
-def _g(x) -> str:
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "-"
-    if math.isinf(x):
-        return "∞" if x > 0 else "-∞"
-    return f"{x:.4g}"
+_g = partial(format_value, infinity="∞")
 
 
 def uncertainty_blocks(ctx: ReportContext, cond):
