@@ -11,11 +11,13 @@
  * phugoid.core.modal.naming as written for the numba kernel in fused.py (_modes_kernel_py), with
  * the adjugate eigenvector (_null_vector) where a rule needs one.
  *
- * One Python entry point, modes4, takes the arrays through the buffer protocol.
+ * Two Python entry points: modes4 takes a stack of matrices through the buffer protocol; modes_one
+ * names the modes of one matrix, eigenvectors and metrics included (find_modes' fast path).
  */
 #include <Python.h>
 #include <math.h>
 #include <stdint.h>
+#include <string.h>
 
 typedef struct { double re, im; } cplx;
 
@@ -352,8 +354,154 @@ static PyObject *py_modes4(PyObject *self, PyObject *args)
     return ret;
 }
 
+/* ---- one matrix's named modes (phugoid.linear.modes.find_modes, the usual patterns) ---- */
+
+/* a Python float, or None where x is not finite (Mode's convention) */
+static PyObject *num_or_none(double x)
+{
+    if (isfinite(x)) return PyFloat_FromDouble(x);
+    Py_RETURN_NONE;
+}
+
+/* z / w by Smith's algorithm (as CPython's complex division) */
+static cplx cdiv(cplx z, cplx w)
+{
+    cplx r;
+    if (fabs(w.re) >= fabs(w.im)) {
+        const double t = w.im / w.re, d = w.re + w.im * t;
+        r.re = (z.re + z.im * t) / d;
+        r.im = (z.im - z.re * t) / d;
+    } else {
+        const double t = w.re / w.im, d = w.re * t + w.im;
+        r.re = (z.re * t + z.im) / d;
+        r.im = (z.im * t - z.re) / d;
+    }
+    return r;
+}
+
+/* the fields of phugoid.linear.mode_table._mode for the mode of root lam (a pair when osc: lam has the
+ * positive imaginary part) with the eigenvector of A for lam scaled on its reference component
+ * (ref0, else ref1, else the largest: the first above 1e-12 x the largest magnitude), as the tuple
+ * (name, eigenvalues, wn, zeta, wd, period, t_half, t_double, cycles_to_half, tau, eigenvector) */
+static PyObject *mode_fields(const double *A, cplx lam, int osc, int ref0, int ref1, PyObject *name)
+{
+    cplx vec[4];
+    int i, ref = -1, big = 0;
+    double mags[4], top = -1.0;
+    null_vector(A, lam, vec);
+    for (i = 0; i < 4; i++) {
+        mags[i] = cabs_(vec[i]);
+        if (mags[i] > top) { top = mags[i]; big = i; }
+    }
+    const double thresh = 1e-12 * top;
+    if (mags[ref0] > thresh) ref = ref0;
+    else if (mags[ref1] > thresh) ref = ref1;
+    else ref = big;
+    const cplx p = vec[ref];
+    if (!(mags[ref] > 0.0) || !isfinite(top)) return NULL;   /* no eigenvector: the caller falls back */
+    /* phugoid.core.eigen.scalar_metrics */
+    const double s = lam.re, wd = fabs(lam.im), w = hypot(lam.re, lam.im);
+    const double nan = NAN;
+    const double period = wd > 0 ? 2.0 * M_PI / wd : nan;
+    const double t_half = s < 0 ? M_LN2 / -s : nan;
+    const double t_double = s > 0 ? M_LN2 / s : nan;
+    const double zeta = w > 0 ? -s / w : nan;
+    const double tau = (lam.im == 0.0 && s != 0.0) ? -1.0 / s : nan;
+    PyObject *v = PyTuple_New(4);
+    if (v == NULL) return NULL;
+    for (i = 0; i < 4; i++) {
+        const cplx one = {1.0, 0.0}, x = i == ref ? one : cdiv(vec[i], p);
+        PyObject *c = PyComplex_FromDoubles(x.re, x.im);
+        if (c == NULL) { Py_DECREF(v); return NULL; }
+        PyTuple_SET_ITEM(v, i, c);
+    }
+    PyObject *lams = osc ? Py_BuildValue("(DD)", (Py_complex *)&lam, &(Py_complex){lam.re, -lam.im})
+                         : Py_BuildValue("(D)", (Py_complex *)&lam);
+    if (lams == NULL) { Py_DECREF(v); return NULL; }
+    if (osc)
+        return Py_BuildValue("(ONNNdNNNNON)", name, lams, num_or_none(w), num_or_none(zeta), wd, num_or_none(period),
+                             num_or_none(t_half), num_or_none(t_double), num_or_none(t_half / period), Py_None, v);
+    return Py_BuildValue("(ONOOOONNONN)", name, lams, Py_None, Py_None, Py_None, Py_None, num_or_none(t_half),
+                         num_or_none(t_double), Py_None, num_or_none(tau), v);
+}
+
+static PyObject *S_SP, *S_PH, *S_DR, *S_ROLL, *S_SPIRAL;
+
+/* modes_one(A, axis, neutral_tol, oscillatory_tol): the named modes of one 4x4 state matrix in the
+ * usual patterns, or None for the caller's general path.
+ * axis 0: states (u, alpha or w, q, theta) with two complex pairs: the short period (the faster;
+ * reference alpha/w, then q) and the phugoid (u, then theta).  axis 1: states (beta or v, p, r, phi)
+ * with one pair and two real roots: dutch roll (beta/v, then r), roll (the faster real root; p,
+ * then phi), spiral (phi, then r).  None as well when the roots cannot be vouched for (eig_one),
+ * a root is within neutral_tol x max(1, |lambda|max) of zero, or two candidates tie.
+ * Returns (eigenvalues, modes): the roots in the modes' order, and one tuple of
+ * mode_fields per mode. */
+static PyObject *py_modes_one(PyObject *self, PyObject *args)
+{
+    Py_buffer Ab;
+    int axis, i;
+    double neutral_tol, osc_tol;
+    cplx row[4];
+    (void)self;
+    if (!PyArg_ParseTuple(args, "y*idd", &Ab, &axis, &neutral_tol, &osc_tol)) return NULL;
+    double A[16];
+    int ok = Ab.len == 16 * (Py_ssize_t)sizeof(double);
+    if (ok) memcpy(A, Ab.buf, sizeof A);
+    PyBuffer_Release(&Ab);
+    if (!ok || !eig_one(A, row)) Py_RETURN_NONE;
+    double scale = 1.0, small = INFINITY;
+    for (i = 0; i < 4; i++) {
+        const double m = cabs_(row[i]);
+        if (m > scale) scale = m;
+        if (m < small) small = m;
+    }
+    if (!(small >= neutral_tol * scale)) Py_RETURN_NONE;
+    const double tol = osc_tol * scale;
+    int up[2], re_[2], nup = 0, nre = 0, ndown = 0;
+    for (i = 0; i < 4; i++) {
+        if (fabs(row[i].im) > tol) {
+            if (row[i].im > 0) { if (nup < 2) up[nup] = i; nup++; }
+            else ndown++;
+        } else {
+            if (nre < 2) re_[nre] = i;
+            nre++;
+        }
+    }
+    PyObject *m0 = NULL, *m1 = NULL, *m2 = NULL, *out = NULL;
+    if (axis == 0 && nup == 2 && ndown == 2) {
+        cplx a = row[up[0]], b = row[up[1]];
+        const double ma = cabs_(a), mb = cabs_(b);
+        if (ma == mb) Py_RETURN_NONE;
+        if (mb > ma) { cplx t = a; a = b; b = t; }
+        m0 = mode_fields(A, a, 1, 1, 2, S_SP);
+        m1 = m0 ? mode_fields(A, b, 1, 0, 3, S_PH) : NULL;
+        if (m0 && m1)
+            out = Py_BuildValue("((DDDD)(OO))", (Py_complex *)&a, &(Py_complex){a.re, -a.im}, (Py_complex *)&b,
+                                &(Py_complex){b.re, -b.im}, m0, m1);
+    } else if (axis == 1 && nup == 1 && ndown == 1 && nre == 2) {
+        cplx d = row[up[0]], r = {row[re_[0]].re, 0.0}, sp = {row[re_[1]].re, 0.0};
+        if (fabs(r.re) == fabs(sp.re)) Py_RETURN_NONE;
+        if (fabs(sp.re) > fabs(r.re)) { cplx t = r; r = sp; sp = t; }
+        m0 = mode_fields(A, d, 1, 0, 2, S_DR);
+        m1 = m0 ? mode_fields(A, r, 0, 1, 3, S_ROLL) : NULL;
+        m2 = m1 ? mode_fields(A, sp, 0, 3, 2, S_SPIRAL) : NULL;
+        if (m0 && m1 && m2)
+            out = Py_BuildValue("((DDDD)(OOO))", (Py_complex *)&d, &(Py_complex){d.re, -d.im}, (Py_complex *)&r,
+                                (Py_complex *)&sp, m0, m1, m2);
+    } else {
+        Py_RETURN_NONE;
+    }
+    Py_XDECREF(m0);
+    Py_XDECREF(m1);
+    Py_XDECREF(m2);
+    if (out == NULL && !PyErr_Occurred()) Py_RETURN_NONE;
+    return out;
+}
+
 static PyMethodDef cmodes_methods[] = {
     {"modes4", py_modes4, METH_VARARGS, "modes4(A, V, axis, lam, codes, ok): eigenvalues and mode codes in place"},
+    {"modes_one", py_modes_one, METH_VARARGS,
+     "modes_one(A, axis, neutral_tol, oscillatory_tol): (eigenvalues, mode fields) of one 4x4 matrix, or None"},
     {NULL, NULL, 0, NULL},
 };
 
@@ -361,4 +509,13 @@ static struct PyModuleDef cmodes_module = {PyModuleDef_HEAD_INIT, "_cmodes",
                                            "compiled 4x4 mode kernel (phugoid.core.modal.compiled)", -1,
                                            cmodes_methods};
 
-PyMODINIT_FUNC PyInit__cmodes(void) { return PyModule_Create(&cmodes_module); }
+PyMODINIT_FUNC PyInit__cmodes(void)
+{
+    S_SP = PyUnicode_InternFromString("short_period");
+    S_PH = PyUnicode_InternFromString("phugoid");
+    S_DR = PyUnicode_InternFromString("dutch_roll");
+    S_ROLL = PyUnicode_InternFromString("roll");
+    S_SPIRAL = PyUnicode_InternFromString("spiral");
+    if (!S_SP || !S_PH || !S_DR || !S_ROLL || !S_SPIRAL) return NULL;
+    return PyModule_Create(&cmodes_module);
+}

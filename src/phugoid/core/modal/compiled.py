@@ -12,29 +12,21 @@ still fails is flagged for LAPACK.  Then the naming rules of :mod:`phugoid.core.
 as integer codes, with the adjugate eigenvectors where a rule needs one (as the numba kernel of
 :mod:`phugoid.core.modal.fused` writes them).  It needs no JIT: loading it costs about a
 millisecond, not numba's half-second import, so ``backend="auto"`` takes it for any batch.
+Its second entry point, ``modes_one`` (:func:`one_matrix_kernel`), names one matrix's modes with
+their eigenvectors and metrics for :func:`phugoid.linear.modes.find_modes`.
 
 Set the environment variable ``PHUGOID_NO_COMPILED=1`` to ignore the built kernel (the tests use
 it to check the numpy paths).
 """
 from __future__ import annotations
 
-import importlib
-import os
-
 import numpy as np
 
+from phugoid.core import extension
 
-def _extension():
-    """The extension module ``_cmodes`` (built by pip install where a C compiler is present), or None."""
-    try:
-        return importlib.import_module(__package__ + "._cmodes")
-    except ImportError:                    # pragma: no cover - no compiler at install
-        return None
+_cmodes = extension.load(__package__ + "._cmodes")
 
-
-_cmodes = _extension()
-
-__all__ = ["available", "modes_compiled"]
+__all__ = ["available", "modes_compiled", "one_matrix_kernel"]
 
 _KERNEL = None
 _TRIED = False
@@ -44,9 +36,16 @@ def _load():
     global _KERNEL, _TRIED
     if not _TRIED:
         _TRIED = True
-        if _cmodes is not None and os.environ.get("PHUGOID_NO_COMPILED", "") in ("", "0"):
+        if _cmodes is not None and not extension.switched_off():
             _KERNEL = _cmodes.modes4
     return _KERNEL
+
+
+def one_matrix_kernel():
+    """The compiled ``modes_one(A, axis, neutral_tol, oscillatory_tol)`` (the named modes of one 4x4
+    state matrix, :func:`phugoid.linear.modes.find_modes`' fast path), or None where the kernel is
+    not built or switched off."""
+    return None if _load() is None else _cmodes.modes_one
 
 
 def available() -> bool:
