@@ -4,7 +4,8 @@ Aircraft: the XV-5A (derivatives tabulated in Mach and altitude), longitudinal a
 
 * N = 1, one named condition (``m06_20k``), as a user calls it:
   ``phugoid.longitudinal_model(aircraft, condition)`` + ``phugoid.find_modes(model)``
-  (building the state matrix from the derivatives, eigenvalues, naming the modes);
+  (building the state matrix from the derivatives, eigenvalues, naming the modes; compiled where
+  the install built the C kernels, as printed);
 * N = 1, 10, 1,000, 100,000 points of a Mach-altitude grid: ``phugoid.sweep(aircraft,
   mach=..., altitude=..., axes=("longitudinal",))`` (state matrices, eigenvalues and mode
   names of every point in one call);
@@ -67,6 +68,11 @@ def main():
     print(machine())
     from phugoid.core.modal import compiled
     print(f"sweep backend 'auto': {'the C kernel built at install' if compiled.available() else 'vectorised numpy (no C kernel built)'}")
+    from phugoid.linear import modes as modes_module, single
+    print("one condition: state matrices by "
+          + ("the compiled builder (core/_cmatrices.c)" if single._CMATRICES is not None else "Python floats")
+          + ", modes by " + ("the compiled modes_one (usual patterns)" if modes_module._ONE_MATRIX is not None
+                             else "LAPACK and Python naming"))
     if control is None:
         print("python-control is not installed: pip install 'phugoid[control]'")
         print("modes: single=nanx n1=nanx n10=nanx n1000=nanx n100000=nanx")

@@ -74,6 +74,7 @@ def test_fast_models_equal_the_general_path(name, cname, axis, form, monkeypatch
     ac = phugoid.load_aircraft(name)
     fast = _build(ac, cname, axis, form)
     monkeypatch.setattr(single, "_plain", lambda cond: False)
+    monkeypatch.setattr(single, "_CMATRICES", None)  # the compiled builder reads the packed numbers
     slow = _build(ac, cname, axis, form)
     if isinstance(fast, str) or isinstance(slow, str):
         assert fast == slow
@@ -86,6 +87,32 @@ def test_fast_models_equal_the_general_path(name, cname, axis, form, monkeypatch
             assert a == b or (isinstance(a, float) and math.isnan(a) and math.isnan(b)), f.name
     assert not fast.A.flags.writeable and not fast.B.flags.writeable
     assert fast.A.dtype == np.float64 and fast.A.flags.c_contiguous and fast.B.flags.c_contiguous
+
+
+@pytest.mark.skipif(single._CMATRICES is None, reason="the compiled builder (phugoid.core._cmatrices) is not built")
+@pytest.mark.parametrize("name, cname, axis, form", list(_cases()))
+def test_compiled_models_equal_the_python_floats(name, cname, axis, form, monkeypatch):
+    """_cmatrices.c evaluates the Python floats' formulas in the same order (no fused multiply-adds):
+    the same numbers, bit for bit."""
+    ac = phugoid.load_aircraft(name)
+    cond = ac.condition(cname)
+    build = single.longitudinal if axis == "longitudinal" else single.lateral
+    compiled = build(ac, cond, form, *_names(form))
+    monkeypatch.setattr(single, "_CMATRICES", None)
+    floats = build(ac, cond, form, *_names(form))
+    assert (compiled is None) == (floats is None)
+    if compiled is not None:
+        assert np.array_equal(compiled.A, floats.A) and np.array_equal(compiled.B, floats.B)
+        assert vars(compiled).keys() == vars(floats).keys()
+        assert all(vars(compiled)[k] == vars(floats)[k] for k in vars(floats) if k not in ("A", "B", "V0", "rho"))
+
+
+def test_the_compiled_builder_is_taken_for_the_built_in_data():
+    if single._CMATRICES is None:
+        pytest.skip("the compiled builder (phugoid.core._cmatrices) is not built")
+    cond = phugoid.load_aircraft("xv5a").condition("m06_20k")
+    for axis in ("longitudinal", "lateral"):
+        assert isinstance(single._pack(cond, axis), np.ndarray)
 
 
 def _tiled(x, n=3):
@@ -338,3 +365,28 @@ def test_one_condition_imports_neither_scipy_linalg_nor_numba():
             "assert not bad, bad")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
+
+
+def test_compiled_builder_on_dimensional_and_control_rich_data(tmp_path, monkeypatch):
+    """Form a with alpha-dot drag, a c.g. off the stability axes and lateral controls, and the same
+    condition's dimensional derivatives as form b: the compiled builder (taken for both) gives the
+    Python floats' matrices bit for bit."""
+    if single._CMATRICES is None:
+        pytest.skip("the compiled builder (phugoid.core._cmatrices) is not built")
+    from test_format_forms import FORM_A, HEAD, load, table
+    a = load(tmp_path, FORM_A, "a.toml")
+    b = load(tmp_path, HEAD + table("conditions.cruise.dimensional", phugoid.dimensional_derivatives(a, "cruise")),
+             "b.toml")
+    for ac in (a, b):
+        cond = ac.condition("cruise")
+        cases = [(single.longitudinal, f) for f in ("napolitano", "stability")]
+        cases += [(single.lateral, f) for f in ("beta", "v", "fifth")]
+        for build, form in cases:
+            axis = "longitudinal" if build is single.longitudinal else "lateral"
+            assert isinstance(single._pack(cond, axis), np.ndarray), (ac.name, axis)
+            compiled = build(ac, cond, form, *_names(form))
+            with monkeypatch.context() as mp:
+                mp.setattr(single, "_CMATRICES", None)
+                floats = build(ac, cond, form, *_names(form))
+            assert compiled.B.shape[1] == (1 if axis == "longitudinal" else 2)
+            assert np.array_equal(compiled.A, floats.A) and np.array_equal(compiled.B, floats.B), (ac.path, form)

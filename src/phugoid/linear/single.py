@@ -8,9 +8,15 @@ decide (data that are not plain numbers, body-axis derivatives, a zero pivot, a 
 large entry) it returns ``None`` and :mod:`phugoid.linear.forms` builds the model by its general
 path, which gives the same matrices (``tests/test_speed_single.py``, 1e-12) and reports every error.
 
-What depends only on the condition (its control columns, whether its data are plain numbers) is
-worked out once per condition object and kept in the condition's ``_derived`` store; no model or
-matrix is cached.
+Where the optional extension ``phugoid.core._cmatrices`` is built (``pip install`` with a C compiler;
+source ``phugoid/core/_cmatrices.c``, loaded by :mod:`phugoid.core.extension`) the same formulas run
+compiled on the condition's numbers packed into one array (:func:`_pack`), in the same order of
+operations (the same floats, bit for bit); the Python floats below are the path without it and for
+what it leaves (u-dot derivatives, anything it cannot decide) (``tests/test_speed_single.py``).
+
+What depends only on the condition (its control columns, whether its data are plain numbers, their
+packed array) is worked out once per condition object and kept in the condition's ``_derived``
+store; no model or matrix is cached.
 """
 from __future__ import annotations
 
@@ -20,6 +26,7 @@ import numpy as np
 
 from phugoid.aircraft import Aircraft, FlightCondition
 from phugoid.core import derivatives as CD
+from phugoid.core import extension
 from phugoid.core import linear as CL
 from phugoid.io.schema import CONTROLS
 from phugoid.linear.model import LinearModel
@@ -93,6 +100,67 @@ def _data(cond: FlightCondition) -> CD.ZeroDefault:
 _READ_KEYS = (CD.LON_READS + CD.LAT_READS + CL.LON_KEYS + CL.LAT_KEYS
               + tuple(f"{f}_{s}" for s in CD.LON_CONTROLS for f in ("X", "Z", "M"))
               + tuple(f"{f}_{s}" for s in CD.LAT_CONTROLS for f in ("Y", "L", "N")))
+
+
+_CMATRICES = None if extension.switched_off() else extension.load("phugoid.core._cmatrices")
+#: the packed layouts of _cmatrices.c: the keys after the fixed numbers, and per control
+_LON_PACK = {"nondimensional": (("CD_u", "CTx_u", "CD_alpha", "CD_alphadot", "CD_q", "CL_u", "CL_alpha", "CL_q",
+                                 "CL_alphadot", "Cm_u", "CmT_u", "Cm_alpha", "CmT_alpha", "Cm_q", "Cm_alphadot"),
+                                ("CL_{}", "CD_{}", "Cm_{}", "CTx_{}")),
+             "dimensional": (("Xu", "Xw", "Xq", "Xw_dot", "Zu", "Zw", "Zq", "Zw_dot", "Mu", "Mw", "Mq", "Mw_dot",
+                              "Xu_dot", "Zu_dot", "Mu_dot"), ("X_{}", "Z_{}", "M_{}", "-"))}
+_LAT_PACK = {"nondimensional": (("CY_beta", "CY_p", "CY_r", "Cl_beta", "Cl_p", "Cl_r", "Cn_beta", "Cn_p", "Cn_r"),
+                                ("CY_{}", "Cl_{}", "Cn_{}")),
+             "dimensional": (("Yv", "Yp", "Yr", "Lv", "Lp", "Lr", "Nv", "Np", "Nr"), ("Y_{}", "L_{}", "N_{}"))}
+
+
+def _pack(cond: FlightCondition, axis: str):
+    """The condition's numbers in the layout of ``_cmatrices.c`` (a float64 array), or ``False`` where
+    the compiled builder does not apply (data that are not plain numbers, u-dot derivatives, missing
+    trim coefficients): the Python path then decides.  Once per condition (``_derived`` store)."""
+    key = "packed_" + axis
+    out = cond._derived.get(key)
+    if out is not None:
+        return out
+    out = False
+    if _plain(cond):
+        d, dim = _data(cond), cond.form == "dimensional"
+        keys, per = (_LON_PACK if axis == "longitudinal" else _LAT_PACK)[cond.form]
+        co = cond.coefficients
+        if axis == "longitudinal":
+            head = [float(dim), cond.qbar, cond.V, cond.mass, cond.stability_inertias()[1], cond.gamma0, cond.g]
+            if not dim and all(k in co for k in ("CL", "CD", "Cm", "CmT")):
+                CTx = co.get("CTx")
+                head += [co["CL"], co["CD"], co["CD"] if CTx is None else CTx, co["Cm"], co["CmT"]]
+            elif dim and not (d["Xu_dot"] or d["Zu_dot"] or d["Mu_dot"]):
+                head += [0.0] * 5
+            else:
+                head = None
+        else:
+            Ix, _, Iz, Ixz = cond.stability_inertias()
+            head = [float(dim), cond.qbar, cond.V, cond.mass, Ix, Iz, Ixz, cond.gamma0, cond.g]
+        if head is not None:
+            values = head + [d[k] for k in keys]
+            for s in inputs(cond, axis)[0]:
+                values += [d[f.format(s)] for f in per]
+            out = np.array(values, dtype=float)
+    cond._derived[key] = out
+    return out
+
+
+def _compiled(aircraft: Aircraft, cond: FlightCondition, axis: str, n: int, m: int, scaled: bool):
+    """One array holding A (n n) and B (n m) by the compiled builder, or ``None`` (see :func:`_pack`)."""
+    packed = _pack(cond, axis)
+    geo = aircraft.geometry
+    length = geo.c if axis == "longitudinal" else geo.b
+    if packed is False or type(geo.S) not in _NUMBERS or type(length) not in _NUMBERS:
+        return None
+    AB = np.empty(n * (n + m))
+    if axis == "longitudinal":
+        ok = _CMATRICES.lon(packed, m, geo.S, length, scaled, AB)
+    else:
+        ok = _CMATRICES.lat(packed, m, geo.S, length, n, scaled, AB)
+    return AB if ok else None
 
 
 def _dimensional(aircraft: Aircraft, cond: FlightCondition, axis: str, suffixes):
@@ -182,8 +250,12 @@ def model(A, B, states, state_units, inputs, input_units, axes, form, V0, g, nam
     """
     if not math.isfinite(sum(A) + sum(B)):
         return None
+    return _model(np.array(A + B), states, state_units, inputs, input_units, axes, form, V0, g, name, rho)
+
+
+def _model(AB, states, state_units, inputs, input_units, axes, form, V0, g, name, rho):
+    """The LinearModel whose A and B are read-only views of the array AB (A's n n entries, then B's)."""
     n = len(states)
-    AB = np.array(A + B)
     return LinearModel._trusted(AB[:n * n].reshape(n, n), AB[n * n:].reshape(n, len(inputs)), states, state_units,
                                 inputs, input_units, axes, form, V0, g, name, rho)
 
@@ -197,6 +269,11 @@ def longitudinal(aircraft: Aircraft, cond: FlightCondition, form: str, states, s
     if form not in _LON_FAST or cond.form == "matrix" or "longitudinal" not in cond.axes_available:
         return None
     suffixes, names, units = inputs(cond, "longitudinal")
+    if _CMATRICES is not None:
+        AB = _compiled(aircraft, cond, "longitudinal", 4, len(names), form == "napolitano")
+        if AB is not None:
+            return _model(AB, states, state_units, names, units, "longitudinal", form, cond.V, cond.g,
+                          f"{aircraft.name}/{cond.name}", cond.rho)
     fast = longitudinal_flat(aircraft, cond, suffixes)
     if fast is None:
         return None
@@ -217,6 +294,11 @@ def lateral(aircraft: Aircraft, cond: FlightCondition, form: str, states, state_
         return None
     suffixes, names, units = inputs(cond, "lateral")
     n = len(states)
+    if _CMATRICES is not None:
+        AB = _compiled(aircraft, cond, "lateral", n, len(names), form != "v")
+        if AB is not None:
+            return _model(AB, states, state_units, names, units, "lateral", form, cond.V, cond.g,
+                          f"{aircraft.name}/{cond.name}", cond.rho)
     fast = lateral_flat(aircraft, cond, suffixes, n)
     if fast is None:
         return None
