@@ -398,6 +398,12 @@ def single_entry(na: int, m: int):
     else:
         def entry(A, B, spec, cols, src, x0, t):  # pragma: no cover - compiled by numba
             return zoh_single(A, B, spec, cols, src, x0, t, tn, tnn, tm, tnm)
+    # one name per size: numba names the compiled symbol after the qualified name and a counter that
+    # starts afresh in every process, so two sizes compiled first in two processes would share a
+    # symbol, and a third process loading both from the on-disk cache would run one size's code with
+    # the other's environment (a crash: "NRT_adapt_ndarray_to_python: descr is NULL")
+    entry.__name__ = f"entry_na{na}_m{m}"
+    entry.__qualname__ = f"single_entry.<locals>.{entry.__name__}"
     return entry
 
 
