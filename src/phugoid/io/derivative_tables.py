@@ -274,14 +274,7 @@ def parse_matrices(t, kw, *, system="SI", alpha0=None, gamma0=0.0):
             if k not in m:
                 raise DataError(f"missing required key in [matrix.{ax}]", key=k, **kw)
         allowed_states = S.LON_STATES if ax == "longitudinal" else S.LAT_STATES
-        states = _strings(m, "states", f"{ax} state names", kw)
-        for s in states:
-            if s not in allowed_states:
-                raise DataError(f"unknown {ax} state {_short(s)}; expected one of {', '.join(allowed_states)}",
-                                key="states", **kw)
-        twice = sorted({s for s in states if states.count(s) > 1})
-        if twice:
-            raise DataError(f"state {', '.join(twice)} listed more than once", key="states", **kw)
+        states = _names(m, "states", f"{ax} state names", "state", ax, allowed_states, kw)
         _complete(ax, states, kw)
         n = len(states)
         if "state_units" in m:
@@ -293,15 +286,8 @@ def parse_matrices(t, kw, *, system="SI", alpha0=None, gamma0=0.0):
         D = _units(states, su, _STATE_KIND, "state_units", kw)
         if angles:
             _agree(states, su, _STATE_KIND, angles, "state_units", kw)
-        inputs = _strings(m, "inputs", "input names", kw) if "inputs" in m else []
         known_inputs = [n_ for n_, ax_ in S.CONTROLS.values() if ax_ == ax]
-        for i in inputs:
-            if i not in known_inputs:
-                raise DataError(f"unknown {ax} input {_short(i)}; expected one of {', '.join(known_inputs)}",
-                                key="inputs", **kw)
-        twice = sorted({i for i in inputs if inputs.count(i) > 1})
-        if twice:
-            raise DataError(f"input {', '.join(twice)} listed more than once", key="inputs", **kw)
+        inputs = _names(m, "inputs", "input names", "input", ax, known_inputs, kw) if "inputs" in m else []
         if "input_units" in m:
             iu = _strings(m, "input_units", "units, one per input", kw)
         else:
@@ -328,3 +314,16 @@ def parse_matrices(t, kw, *, system="SI", alpha0=None, gamma0=0.0):
         out[ax] = MatrixData(A=A, B=B, states=tuple(states), state_units=tuple(U.STATE_UNITS[u][1] for u in su),
                              inputs=tuple(inputs), input_units=tuple(U.STATE_UNITS[u][1] for u in iu))
     return out
+
+
+def _names(m, key: str, what: str, noun: str, ax: str, allowed, kw) -> list:
+    """The list of names ``m[key]`` (``what``: its description; states or inputs of a [matrix] table):
+    each one of ``allowed``, listed once; otherwise a one-line DataError naming the key."""
+    names = _strings(m, key, what, kw)
+    for x in names:
+        if x not in allowed:
+            raise DataError(f"unknown {ax} {noun} {_short(x)}; expected one of {', '.join(allowed)}", key=key, **kw)
+    twice = sorted({x for x in names if names.count(x) > 1})
+    if twice:
+        raise DataError(f"{noun} {', '.join(twice)} listed more than once", key=key, **kw)
+    return names
