@@ -112,6 +112,16 @@ def _seed(seed):
     return int(seed)
 
 
+def _inputs(aircraft, condition, samples, seed):
+    """(Aircraft, FlightCondition, sample count, seed) of a Monte Carlo call, each checked (a one-line
+    DataError otherwise)."""
+    if not isinstance(aircraft, Aircraft):
+        aircraft = load_aircraft(aircraft)
+    n = _count(samples)
+    seed = _seed(seed)
+    return aircraft, aircraft.condition(condition), n, seed
+
+
 def grade_samples(modes: dict, *, aircraft_class, category, cap_form: str = "8785C"):
     """MIL-F-8785C verdicts of the samples' modes (the reading of :func:`phugoid.qualities.evaluate_modes`).
 
@@ -190,11 +200,7 @@ def monte_carlo(aircraft, condition=None, *, samples: int = 10_000, seed: int | 
     :func:`phugoid.find_modes`; verdicts as :func:`phugoid.qualities.evaluate_modes` gives them.
     """
     t0 = time.perf_counter()
-    if not isinstance(aircraft, Aircraft):
-        aircraft = load_aircraft(aircraft)
-    n = _count(samples)
-    seed = _seed(seed)
-    cond = aircraft.condition(condition)
+    aircraft, cond, n, seed = _inputs(aircraft, condition, samples, seed)
     spec, where = resolve_spec(aircraft, uncertainty, sigma_pct)
     plan = sampling_plan(aircraft, cond, spec)
     cd = condition_data(aircraft, cond)
@@ -376,11 +382,7 @@ def uncertainty_envelope(aircraft, *, mach, altitude, condition=None, samples: i
     (16 grid points, :data:`~phugoid.envelope.uncertainty_sampling.CHUNK` samples).
     """
     t0 = time.perf_counter()
-    if not isinstance(aircraft, Aircraft):
-        aircraft = load_aircraft(aircraft)
-    n = _count(samples)
-    seed = _seed(seed)
-    cond = aircraft.condition(condition)
+    aircraft, cond, n, seed = _inputs(aircraft, condition, samples, seed)
     M = np.atleast_1d(np.asarray(mach, dtype=float))
     H = np.atleast_1d(np.asarray(altitude, dtype=float))
     if M.ndim != 1 or H.ndim != 1 or not (np.all(np.isfinite(M)) and np.all(np.isfinite(H))) or np.any(M <= 0):
